@@ -1,0 +1,40 @@
+# tendril_add_plugin(<name> SOURCES <src...> TYPES "<kind> <type>" ...)
+#
+# Builds libtendril_<name>.so with hidden visibility, links it to the kernel, and writes the
+# manifest tendril_<name>.types beside it (one "<kind> <type>" line per registered type), which
+# the loader reads to load only the libraries a scene uses. Kinds: element, interaction,
+# integrator, observer, mesh_generator. Works in the tendril tree and against an installed
+# kernel (find_package(tendril)).
+function(tendril_add_plugin name)
+  cmake_parse_arguments(P "" "OUTPUT_DIR" "SOURCES;TYPES;LIBRARIES" ${ARGN})
+  if(NOT P_SOURCES OR NOT P_TYPES)
+    message(FATAL_ERROR "tendril_add_plugin(${name}): SOURCES and TYPES are required")
+  endif()
+  if(NOT P_OUTPUT_DIR)
+    if(DEFINED TENDRIL_PLUGIN_OUTPUT_DIR)
+      set(P_OUTPUT_DIR ${TENDRIL_PLUGIN_OUTPUT_DIR})
+    else()
+      set(P_OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR})
+    endif()
+  endif()
+  set(target tendril_${name})
+  add_library(${target} MODULE ${P_SOURCES})
+  if(TARGET tendril::core)
+    target_link_libraries(${target} PRIVATE tendril::core ${P_LIBRARIES})
+  else()
+    target_link_libraries(${target} PRIVATE tendril_core ${P_LIBRARIES})
+  endif()
+  set_target_properties(${target} PROPERTIES
+    PREFIX "lib" OUTPUT_NAME tendril_${name}
+    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+    LIBRARY_OUTPUT_DIRECTORY ${P_OUTPUT_DIR})
+  set(manifest "")
+  foreach(t ${P_TYPES})
+    string(APPEND manifest "${t}\n")
+  endforeach()
+  file(WRITE ${P_OUTPUT_DIR}/tendril_${name}.types "${manifest}")
+  if(DEFINED TENDRIL_PLUGIN_SUBDIR)
+    install(TARGETS ${target} LIBRARY DESTINATION ${TENDRIL_PLUGIN_SUBDIR})
+    install(FILES ${P_OUTPUT_DIR}/tendril_${name}.types DESTINATION ${TENDRIL_PLUGIN_SUBDIR})
+  endif()
+endfunction()

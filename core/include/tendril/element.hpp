@@ -1,0 +1,70 @@
+#pragma once
+// An Element is one body: a set of finite elements of one kind evaluated in one loop.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "tendril/contribution.hpp"
+#include "tendril/mesh.hpp"
+#include "tendril/params.hpp"
+
+namespace tendril {
+
+// Geometry for output (VTK). Points are the body's nodes unless `points` is filled (e.g. a
+// shell's limit surface evaluated at the control vertices).
+struct OutputField {
+  std::string name;
+  int components = 1;
+  std::vector<double> values;  // components per point (or per cell)
+};
+struct OutputGeometry {
+  std::vector<std::array<double, 3>> points;  // empty: use the body's node positions
+  int vtk_cell_type = 3;                      // 3 = VTK_LINE, 5 = VTK_TRIANGLE
+  int nodes_per_cell = 2;
+  std::vector<int> cells;                     // indices into points (or body-local nodes)
+  std::vector<OutputField> point_fields;
+  std::vector<OutputField> cell_fields;
+};
+
+// Geometry for contact: centreline segments with a radius, surface triangles with a thickness.
+// Node indices are global.
+struct ContactPrimitives {
+  struct Segment { int a, b; double radius; };
+  struct Triangle { int a, b, c; double thickness; };
+  std::vector<Segment> segments;
+  std::vector<Triangle> triangles;
+};
+
+struct ElementArgs {
+  const Params& params;
+  const Mesh& mesh;
+  int first_node;          // global index of the body's node 0
+  std::string body_name;
+};
+
+class Element : public Contribution {
+ public:
+  // 3 (positions) or 6 (positions + orientations) for every node of the body.
+  virtual int dofs_per_node() const = 0;
+  // Reference orientations of the body's nodes (4 per node) the element wants; called once
+  // before the run. Default: the mesh's orientations, or identity.
+  virtual void reference_orientations(double* Q) const;
+
+  // Mass: local mass matrices, one per coupling group (same groups as couplings()).
+  virtual bool has_mass() const { return false; }
+  virtual void mass(const StateView&, LocalSink&) {}
+
+  virtual OutputGeometry output(const StateView& state) const;
+  virtual ContactPrimitives contact_primitives(const StateView&) const { return {}; }
+
+ protected:
+  explicit Element(const ElementArgs& args) : mesh_(args.mesh), first_node_(args.first_node) {}
+  const Mesh& mesh() const { return mesh_; }
+  int first_node() const { return first_node_; }
+
+ private:
+  Mesh mesh_;
+  int first_node_;
+};
+
+}  // namespace tendril

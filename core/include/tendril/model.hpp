@@ -1,0 +1,112 @@
+#pragma once
+// The model: bodies (each one Element), interactions, nodes, the global DOF numbering,
+// boundary conditions and dead loads. Knows no physics.
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "tendril/element.hpp"
+#include "tendril/interaction.hpp"
+#include "tendril/state.hpp"
+#include "tendril/time_function.hpp"
+
+namespace tendril {
+
+struct Body {
+  std::string name;
+  std::string element_type;
+  int first_node = 0;
+  int num_nodes = 0;
+  std::unique_ptr<Element> element;
+};
+
+struct Interaction {
+  std::string name;  // from the scene, or the type
+  std::string type;
+  std::vector<int> bodies;  // indices into Model::bodies()
+  std::unique_ptr<ContactModel> model;
+};
+
+// DOF indices: node_first_dof(n) + local, local 0..2 translations, 3..5 rotations.
+struct Constraint {
+  int dof = -1;
+  TimeFunctionPtr value;  // null: held at zero displacement/rotation; else prescribed value(t)
+};
+struct PointLoad {
+  int dof = -1;
+  double magnitude = 0.0;  // force (N) or moment (N m), dead load, spatial frame
+  TimeFunctionPtr scale;   // null: constant 1
+};
+
+// Everything that evolves in time; copied whole to reject a step or write a checkpoint.
+struct State {
+  double t = 0.0;
+  double dt = 0.0;
+  std::vector<double> x;  // 3 per node
+  std::vector<double> q;  // 4 per node
+  std::vector<double> v;  // per DOF
+  std::vector<double> a;  // per DOF
+  std::vector<std::vector<double>> history;  // per contribution (bodies, then interactions)
+};
+
+class Model {
+ public:
+  Model();
+  ~Model();
+  Model(Model&&) noexcept;
+  Model& operator=(Model&&) noexcept;
+
+  // --- building (the scene loader uses these; tests may too) ---
+  // Adds a body's nodes (reference = mesh positions) and returns the body's index. The
+  // element must have been created with first_node == num_nodes() before this call.
+  int add_body(const std::string& name, const std::string& type, const Mesh& mesh,
+               std::unique_ptr<Element> element);
+  int add_interaction(Interaction interaction);
+  void add_constraint(Constraint c);
+  void add_load(PointLoad l);
+  // Numbers DOFs and equations, sets reference orientations; call after all bodies exist.
+  void finalize();
+
+  // --- layout ---
+  int num_nodes() const { return int(X_.size() / 3); }
+  int num_dofs() const { return num_dofs_; }
+  int num_equations() const { return num_equations_; }
+  int node_dofs(int n) const { return node_dofs_[n]; }
+  int node_first_dof(int n) const { return node_first_dof_[n]; }
+  int dof_node(int dof) const { return dof_node_[dof]; }
+  // Equation of a DOF, or -1 if the DOF is constrained.
+  int equation(int dof) const { return equation_[dof]; }
+  int equation_dof(int eq) const { return equation_dof_[eq]; }
+
+  std::vector<Body>& bodies() { return bodies_; }
+  const std::vector<Body>& bodies() const { return bodies_; }
+  std::vector<Interaction>& interactions() { return interactions_; }
+  const std::vector<Interaction>& interactions() const { return interactions_; }
+  const std::vector<Constraint>& constraints() const { return constraints_; }
+  const std::vector<PointLoad>& loads() const { return loads_; }
+  int find_body(const std::string& name) const;  // -1 if absent
+  // All contributions in evaluation order: bodies' elements, then interactions.
+  std::vector<Contribution*> contributions() const;
+
+  // --- state ---
+  const std::vector<double>& reference_positions() const { return X_; }
+  const std::vector<double>& reference_orientations() const { return Q_; }
+  State& state() { return state_; }
+  const State& state() const { return state_; }
+  StateView view() const;
+  // Nearest node to a point (optionally within one body), for probes and node selections.
+  int nearest_node(const double p[3], int body = -1) const;
+
+ private:
+  std::vector<Body> bodies_;
+  std::vector<Interaction> interactions_;
+  std::vector<Constraint> constraints_;
+  std::vector<PointLoad> loads_;
+  std::vector<double> X_, Q_;
+  std::vector<int> node_dofs_, node_first_dof_, dof_node_, equation_, equation_dof_;
+  int num_dofs_ = 0, num_equations_ = 0;
+  State state_;
+};
+
+}  // namespace tendril

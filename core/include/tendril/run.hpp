@@ -1,0 +1,80 @@
+#pragma once
+// What an integrator drives and what observers see: the model, its system, counters and
+// timers, the output folder, and progress reporting.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "tendril/system.hpp"
+#include "tendril/timers.hpp"
+
+namespace tendril {
+
+struct StepInfo {
+  int step = 0;              // accepted steps so far (0 = initial state)
+  double time = 0.0;         // (pseudo-)time after the step
+  double dt = 0.0;
+  int newton_iterations = 0; // in this step
+  double load_factor = 0.0;  // statics: the load factor (= pseudo-time); dynamics: 0
+  double residual_norm = 0.0;
+  bool final = false;        // the last call of the run
+};
+
+struct RunStats {
+  int steps = 0;
+  int rejected_steps = 0;
+  int newton_iterations = 0;
+  int factorizations = 0;
+  std::string stop_reason;
+};
+
+class Observer;
+
+class Run {
+ public:
+  virtual ~Run() = default;
+  virtual System& system() = 0;
+  virtual const System& system() const = 0;
+  virtual RunStats& stats() = 0;
+  virtual const RunStats& stats() const = 0;
+  virtual Timers& timers() = 0;
+  virtual const std::string& output_dir() const = 0;
+  virtual const std::string& scene_file() const = 0;
+  virtual std::vector<std::string> loaded_plugins() const = 0;  // library paths
+  // Integrators call this after the initial state and after every accepted step; the kernel
+  // forwards it to observers (respecting their `every:`), prints progress and counts steps.
+  virtual void step_accepted(const StepInfo& info) = 0;
+  // Estimated fraction done in [0,1] for the progress line's ETA (integrators set it).
+  virtual void set_progress(double fraction) = 0;
+  // Log lines (plain, timestamped; never interleaved badly with the progress line).
+  virtual void log(const std::string& line) = 0;
+};
+
+class Integrator {
+ public:
+  virtual ~Integrator() = default;
+  // Owns the time loop. Throws Error (with a clear message) when it cannot go on.
+  virtual void run(Run& run) = 0;
+};
+
+class Observer {
+ public:
+  virtual ~Observer() = default;
+  virtual void begin(const Run&) {}
+  virtual void observe(const Run& run, const StepInfo& info) = 0;
+  // Called once at the end, also after a failed run (so what was written stays readable).
+  virtual void end(const Run&, bool success) { (void)success; }
+};
+
+struct IntegratorArgs {
+  const Params& params;
+};
+
+struct ObserverArgs {
+  const Params& params;
+  const Model& model;
+  std::string name;        // the observer's name in the scene (defaults to its type)
+  std::string output_dir;  // where to write (created by the kernel)
+};
+
+}  // namespace tendril

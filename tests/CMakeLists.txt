@@ -1,0 +1,18 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# tendril_add_test(<name> SOURCES ... [LIBRARIES ...]): one gtest executable, tests discovered.
+function(tendril_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBRARIES" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE tendril_core GTest::gtest_main ${T_LIBRARIES})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+# Every subfolder with a CMakeLists.txt holds tests (tests/core, tests/conformance, tests/<plugin>).
+file(GLOB children RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
+list(SORT children)
+foreach(child ${children})
+  get_filename_component(dir ${child} DIRECTORY)
+  add_subdirectory(${dir})
+endforeach()
