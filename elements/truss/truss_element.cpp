@@ -1,0 +1,105 @@
+#include "truss_element.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include <Eigen/Dense>
+#include <tendril/error.hpp>
+
+#include "bar.hpp"
+
+namespace tendril::truss {
+namespace {
+
+Eigen::Vector3d node_position(const double* x, int global_node) {
+  return Eigen::Vector3d(x[3 * global_node], x[3 * global_node + 1], x[3 * global_node + 2]);
+}
+
+}  // namespace
+
+TrussElement::TrussElement(const ElementArgs& args, TrussProperties props)
+    : Element(args), props_(std::move(props)) {
+  const Mesh& m = mesh();
+  if (m.nodes_per_cell != 2)
+    throw Error("truss body '" + args.body_name + "': cells must have 2 nodes, the mesh has " +
+                std::to_string(m.nodes_per_cell));
+  // The couplings are fixed for the whole run: one group of two global nodes per bar.
+  // Degenerate bars (zero length) cannot define a strain and are rejected here.
+  for (int c = 0; c < m.num_cells(); ++c) {
+    const int a = m.cells[2 * c], b = m.cells[2 * c + 1];
+    const double L = (Eigen::Vector3d(m.nodes[b][0], m.nodes[b][1], m.nodes[b][2]) -
+                      Eigen::Vector3d(m.nodes[a][0], m.nodes[a][1], m.nodes[a][2]))
+                         .norm();
+    if (!(L > 0.0))
+      throw Error("truss body '" + args.body_name + "': bar " + std::to_string(c) +
+                  " has zero length");
+    mesh_length_.push_back(L);
+    couplings_.add({first_node() + a, first_node() + b});
+  }
+}
+
+double TrussElement::reference_length(int cell, double t) const {
+  const double scale = props_.growth ? props_.growth->value(t) : 1.0;
+  return scale * mesh_length_[cell];
+}
+
+void TrussElement::evaluate(const StateView& state, LocalSink& sink) {
+  const EvalRequest& want = sink.request();
+  const double EA = props_.youngs_modulus * props_.area;
+  double energy = 0.0;
+  for (int c = 0; c < couplings_.size(); ++c) {
+    const int* nodes = couplings_.group(c);
+    const BarResponse bar =
+        evaluate_bar(node_position(state.x, nodes[0]), node_position(state.x, nodes[1]), EA,
+                     reference_length(c, state.t), want.force, want.tangent);
+    energy += bar.energy;
+    if (want.force || want.tangent) {
+      // The kernel expects row-major blocks; the 6×6 tangent is symmetric, so Eigen's
+      // column-major storage is the same array.
+      sink.add(c, want.force ? bar.gradient.data() : nullptr,
+               want.tangent ? bar.tangent.data() : nullptr);
+    }
+  }
+  if (want.energy) sink.add_energy(0, energy);
+}
+
+void TrussElement::mass(const StateView& state, LocalSink& sink) {
+  // Lumped mass: half of each bar's mass ρ A L on each of its nodes, the same in every
+  // direction. A growing bar gains mass with its length.
+  for (int c = 0; c < couplings_.size(); ++c) {
+    const double half = 0.5 * props_.density * props_.area * reference_length(c, state.t);
+    Eigen::Matrix<double, 6, 6> M = half * Eigen::Matrix<double, 6, 6>::Identity();
+    sink.add(c, nullptr, M.data());
+  }
+}
+
+OutputGeometry TrussElement::output(const StateView& state) const {
+  OutputGeometry out;
+  out.vtk_cell_type = 3;  // VTK_LINE
+  out.nodes_per_cell = 2;
+  out.cells = mesh().cells;  // body-local node indices
+  OutputField strain{"axial_strain", 1, {}}, force{"axial_force", 1, {}};
+  const double EA = props_.youngs_modulus * props_.area;
+  for (int c = 0; c < couplings_.size(); ++c) {
+    const int* nodes = couplings_.group(c);
+    const BarResponse bar = evaluate_bar(node_position(state.x, nodes[0]),
+                                         node_position(state.x, nodes[1]), EA,
+                                         reference_length(c, state.t), false, false);
+    strain.values.push_back(bar.strain);
+    force.values.push_back(bar.axial_force);
+  }
+  out.cell_fields = {std::move(strain), std::move(force)};
+  return out;
+}
+
+ContactPrimitives TrussElement::contact_primitives(const StateView&) const {
+  // A bar is a solid circular rod of the given area for contact purposes.
+  const double radius = std::sqrt(props_.area / std::numbers::pi);
+  ContactPrimitives p;
+  for (int c = 0; c < couplings_.size(); ++c)
+    p.segments.push_back({couplings_.group(c)[0], couplings_.group(c)[1], radius});
+  return p;
+}
+
+}  // namespace tendril::truss

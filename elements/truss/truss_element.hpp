@@ -1,0 +1,45 @@
+#pragma once
+// The truss body: every cell of the mesh is one St. Venant–Kirchhoff bar (bar.hpp).
+// This file and truss_element.cpp are the worked example of docs/writing-an-element.md.
+#include <memory>
+#include <vector>
+
+#include <tendril/element.hpp>
+#include <tendril/time_function.hpp>
+
+namespace tendril::truss {
+
+// Material and section of a truss body, already checked (truss_plugin.cpp reads them from the
+// scene). Tests build one directly.
+struct TrussProperties {
+  double youngs_modulus = 0.0;  // E_mod, Pa
+  double area = 0.0;            // A, m²
+  double density = 0.0;         // kg/m³ (0: no mass)
+  TimeFunctionPtr growth;       // reference length scale l(t); null means 1
+};
+
+class TrussElement final : public Element {
+ public:
+  TrussElement(const ElementArgs& args, TrussProperties props);
+
+  int dofs_per_node() const override { return 3; }
+  const CouplingList& couplings() const override { return couplings_; }
+  std::vector<std::string> energy_parts() const override { return {"axial"}; }
+  void evaluate(const StateView& state, LocalSink& sink) override;
+
+  bool has_mass() const override { return props_.density > 0.0; }
+  void mass(const StateView& state, LocalSink& sink) override;
+
+  OutputGeometry output(const StateView& state) const override;
+  ContactPrimitives contact_primitives(const StateView& state) const override;
+
+  // Stress-free length of bar `cell` at time t: growth(t) · (mesh length).
+  double reference_length(int cell, double t) const;
+
+ private:
+  TrussProperties props_;
+  CouplingList couplings_;          // one group {a, b} (global nodes) per bar
+  std::vector<double> mesh_length_; // bar lengths in the mesh, per cell
+};
+
+}  // namespace tendril::truss
