@@ -1,0 +1,85 @@
+#include "energy_observer.hpp"
+
+#include <filesystem>
+
+#include <tendril/output.hpp>
+#include <tendril/timers.hpp>
+
+namespace tendril::analyses {
+namespace {
+
+std::string resolve(const std::string& dir, const std::string& file) {
+  std::filesystem::path p(file);
+  return p.is_absolute() ? file : (std::filesystem::path(dir) / p).string();
+}
+
+// Observers see a const Run, but their own write time belongs in its "output" phase.
+Timers& output_timers(const Run& run) { return const_cast<Run&>(run).timers(); }
+
+}  // namespace
+
+EnergyObserver::EnergyObserver(const ObserverArgs& args)
+    : path_(resolve(args.output_dir, args.params.string("file"))),
+      clock_(args.params.real("flush_interval")) {
+  make_directories(std::filesystem::path(path_).parent_path().string());
+}
+
+int EnergyObserver::column(const std::string& name) {
+  for (std::size_t i = 0; i < columns_.size(); ++i)
+    if (columns_[i] == name) return int(i);
+  columns_.push_back(name);
+  columns_changed_ = true;
+  return int(columns_.size()) - 1;
+}
+
+void EnergyObserver::observe(const Run& run, const StepInfo& info) {
+  ScopedTimer timer(output_timers(run), "output");
+  const System& system = run.system();
+  Row row;
+  row.step = info.step;
+  row.time = info.time;
+  row.dt = info.dt;
+  row.load_factor = info.load_factor;
+  row.newton_iterations = info.newton_iterations;
+  for (const auto& [name, value] : system.energy_parts()) {
+    int c = column(name);
+    if (int(row.parts.size()) <= c) row.parts.resize(c + 1, 0.0);
+    row.parts[c] += value;
+  }
+  row.total = system.energy();
+  rows_.push_back(std::move(row));
+  if (clock_.due()) flush();
+}
+
+void EnergyObserver::end(const Run& run, bool) {
+  ScopedTimer timer(output_timers(run), "output");
+  flush();
+}
+
+std::string EnergyObserver::render_row(const Row& r) const {
+  std::string s = std::to_string(r.step) + "," + format_double(r.time) + "," + format_double(r.dt) +
+                  "," + format_double(r.load_factor) + "," + std::to_string(r.newton_iterations);
+  for (std::size_t c = 0; c < columns_.size(); ++c)
+    s += "," + format_double(c < r.parts.size() ? r.parts[c] : 0.0);
+  s += "," + format_double(r.total) + "\n";
+  return s;
+}
+
+void EnergyObserver::render_pending() {
+  if (columns_changed_) {  // a new column: earlier rows need their 0 entry
+    body_.clear();
+    rendered_ = 0;
+    columns_changed_ = false;
+  }
+  for (; rendered_ < rows_.size(); ++rendered_) body_ += render_row(rows_[rendered_]);
+}
+
+void EnergyObserver::flush() {
+  render_pending();
+  std::string header = "step,time,dt,load_factor,newton_iterations";
+  for (const auto& c : columns_) header += "," + c;
+  header += ",total\n";
+  clock_.write([&] { write_file_atomic(path_, header + body_); });
+}
+
+}  // namespace tendril::analyses

@@ -1,0 +1,104 @@
+#include "probe_observer.hpp"
+
+#include <filesystem>
+
+#include <tendril/error.hpp>
+#include <tendril/output.hpp>
+#include <tendril/so3.hpp>
+#include <tendril/timers.hpp>
+
+namespace tendril::analyses {
+namespace {
+
+std::string resolve(const std::string& dir, const std::string& file) {
+  std::filesystem::path p(file);
+  return p.is_absolute() ? file : (std::filesystem::path(dir) / p).string();
+}
+
+Timers& output_timers(const Run& run) { return const_cast<Run&>(run).timers(); }
+
+// Global node indices from `nodes` (body-local when `body` is given) and `near` points.
+std::vector<int> select_nodes(const Params& params, const Model& model) {
+  if (!params.has("nodes") && !params.has("near"))
+    throw InputError(params.origin(), "probe needs `nodes` (node indices) or `near` (points), or both");
+  int body = -1;
+  if (params.has("body")) {
+    body = model.find_body(params.string("body"));
+    if (body < 0) throw InputError(params.where("body"), "no body named '" + params.string("body") + "'");
+  }
+  std::vector<int> nodes;
+  if (params.has("nodes")) {
+    int first = body < 0 ? 0 : model.bodies()[body].first_node;
+    int count = body < 0 ? model.num_nodes() : model.bodies()[body].num_nodes;
+    for (std::int64_t n : params.integers("nodes")) {
+      if (n < 0 || n >= count)
+        throw InputError(params.where("nodes"),
+                         "node " + std::to_string(n) + " does not exist (" +
+                             (body < 0 ? std::string("the model") : "body '" + params.string("body") + "'") +
+                             " has " + std::to_string(count) + " nodes)");
+      nodes.push_back(first + int(n));
+    }
+  }
+  if (params.has("near")) {
+    for (const auto& p : params.table("near")) {
+      if (p.size() != 3) throw InputError(params.where("near"), "each point in `near` needs 3 coordinates");
+      nodes.push_back(model.nearest_node(p.data(), body));
+    }
+  }
+  return nodes;
+}
+
+}  // namespace
+
+ProbeObserver::ProbeObserver(const ObserverArgs& args)
+    : path_(resolve(args.output_dir, args.params.string("file"))),
+      clock_(args.params.real("flush_interval")),
+      nodes_(select_nodes(args.params, args.model)) {
+  make_directories(std::filesystem::path(path_).parent_path().string());
+}
+
+void ProbeObserver::make_header(const Model& model) {
+  header_ = "step,time,load_factor";
+  for (int n : nodes_) {
+    std::string p = ",node" + std::to_string(n) + ".";
+    header_ += p + "x" + p + "y" + p + "z" + p + "ux" + p + "uy" + p + "uz";
+    if (model.node_dofs(n) == 6) header_ += p + "rx" + p + "ry" + p + "rz";
+  }
+  header_ += "\n";
+}
+
+void ProbeObserver::begin(const Run& run) { make_header(run.system().model()); }
+
+void ProbeObserver::observe(const Run& run, const StepInfo& info) {
+  ScopedTimer timer(output_timers(run), "output");
+  const Model& model = run.system().model();
+  if (header_.empty()) make_header(model);
+  const StateView s = model.view();
+  std::string row = std::to_string(info.step) + "," + format_double(info.time) + "," + format_double(info.load_factor);
+  for (int n : nodes_) {
+    const double* x = s.pos(n);
+    const double* X = s.ref_pos(n);
+    for (int i = 0; i < 3; ++i) row += "," + format_double(x[i]);
+    for (int i = 0; i < 3; ++i) row += "," + format_double(x[i] - X[i]);
+    if (s.dofs(n) == 6) {
+      const double* q = s.rot(n);
+      const double* Q = s.ref_rot(n);
+      so3::Vec3 r = so3::log(so3::multiply({q[0], q[1], q[2], q[3]}, so3::conjugate({Q[0], Q[1], Q[2], Q[3]})));
+      for (int i = 0; i < 3; ++i) row += "," + format_double(r[i]);
+    }
+  }
+  body_ += row + "\n";
+  if (clock_.due()) flush();
+}
+
+void ProbeObserver::end(const Run& run, bool) {
+  ScopedTimer timer(output_timers(run), "output");
+  if (header_.empty()) make_header(run.system().model());
+  flush();
+}
+
+void ProbeObserver::flush() {
+  clock_.write([&] { write_file_atomic(path_, header_ + body_); });
+}
+
+}  // namespace tendril::analyses
