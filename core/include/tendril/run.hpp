@@ -48,6 +48,9 @@ class Run {
   virtual void set_progress(double fraction) = 0;
   // Log lines (plain, timestamped; never interleaved badly with the progress line).
   virtual void log(const std::string& line) = 0;
+  // True once the user asked the run to stop (SIGINT/SIGTERM) or a wall-clock limit passed;
+  // integrators check it between steps and return normally with stats().stop_reason set.
+  virtual bool stop_requested() const { return false; }
 };
 
 class Integrator {

@@ -1,0 +1,164 @@
+// tendril command line: run, check, plugins. Thin by design: parse arguments, load, run, report.
+#include <unistd.h>
+
+#include <cstring>
+#include <iomanip>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "tendril/plugin.hpp"
+#include "tendril/plugin_loader.hpp"
+#include "tendril/scene.hpp"
+
+namespace {
+
+const char* kUsage =
+    "usage:\n"
+    "  tendril run SCENE [--out DIR] [--set key.path=value ...] [--quiet]\n"
+    "  tendril check SCENE [--set key.path=value ...]   validate only, build nothing\n"
+    "  tendril plugins [TYPE]                           list types, or one type's parameters\n"
+    "  tendril --version\n"
+    "Plugins are searched in TENDRIL_PLUGIN_PATH (':'-separated), then next to the program.\n"
+    "Exit status: 0 success, 1 run failed, 2 bad input, 3 plugin problem.\n";
+
+int usage_error(const std::string& msg) {
+  std::cerr << "tendril: " << msg << "\n" << kUsage;
+  return 2;
+}
+
+void print_type(const tendril::TypeInfo& t) {
+  std::cout << tendril::to_string(t.kind) << " '" << t.name << "': " << t.doc << "\n";
+  std::cout << "  from: " << (t.library.empty() ? "the kernel" : t.library) << "\n";
+  if (t.schema.specs().empty()) std::cout << "  (no parameters)\n";
+  for (const auto& s : t.schema.specs()) {
+    std::cout << "  " << std::left << std::setw(24) << s.name << " " << std::setw(14) << tendril::to_string(s.type);
+    std::cout << " unit " << std::setw(6) << (s.unit.empty() ? "" : s.unit);
+    if (s.is_required()) std::cout << " required";
+    else if (s.default_value) {
+      std::cout << " default ";
+      std::visit(
+          [](const auto& v) {
+            using T = std::decay_t<decltype(v)>;
+            if constexpr (std::is_same_v<T, double> || std::is_same_v<T, std::int64_t>) std::cout << v;
+            else if constexpr (std::is_same_v<T, bool>) std::cout << (v ? "true" : "false");
+            else if constexpr (std::is_same_v<T, std::string>) std::cout << "'" << v << "'";
+            else if constexpr (std::is_same_v<T, tendril::TimeFunctionPtr>) std::cout << (v ? v->describe() : "none");
+            else if constexpr (std::is_same_v<T, std::vector<double>> || std::is_same_v<T, std::vector<std::int64_t>>) {
+              std::cout << "[";
+              for (std::size_t i = 0; i < v.size(); ++i) std::cout << (i ? ", " : "") << v[i];
+              std::cout << "]";
+            } else std::cout << "(table)";
+          },
+          *s.default_value);
+    } else std::cout << " optional";
+    const std::string r = s.range_text();
+    if (!r.empty()) std::cout << "  " << r;
+    std::cout << "\n      " << s.doc << "\n";
+  }
+}
+
+int cmd_plugins(const std::vector<std::string>& args) {
+  tendril::Registry reg;
+  tendril::PluginLoader loader(reg);
+  loader.load_all();
+  if (args.empty()) {
+    for (auto kind : {tendril::Kind::Element, tendril::Kind::Interaction, tendril::Kind::Integrator, tendril::Kind::Observer,
+                      tendril::Kind::MeshGenerator}) {
+      std::cout << tendril::to_string(kind) << ":\n";
+      for (const auto* t : reg.all(kind)) std::cout << "  " << std::left << std::setw(20) << t->name << " " << t->doc << "\n";
+    }
+    std::cout << "search path:";
+    for (const auto& d : loader.search_path()) std::cout << " " << d;
+    std::cout << "\n";
+    return 0;
+  }
+  bool found = false;
+  for (const auto* t : reg.all())
+    if (t->name == args[0]) {
+      print_type(*t);
+      found = true;
+    }
+  if (!found) {
+    std::cerr << "tendril: no plugin type named '" << args[0] << "' (see 'tendril plugins')\n";
+    return 2;
+  }
+  return 0;
+}
+
+int cmd_run_or_check(bool run, const std::vector<std::string>& args) {
+  std::string scene_path;
+  tendril::SceneOptions opt;
+  bool quiet = false;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "--set") {
+      if (i + 1 >= args.size()) return usage_error("--set needs key.path=value");
+      opt.overrides.push_back(args[++i]);
+    } else if (a.rfind("--set=", 0) == 0) {
+      opt.overrides.push_back(a.substr(6));
+    } else if (a == "--out") {
+      if (i + 1 >= args.size()) return usage_error("--out needs a folder");
+      opt.output_dir = args[++i];
+    } else if (a == "--quiet") {
+      quiet = true;
+    } else if (!a.empty() && a[0] == '-') {
+      return usage_error("unknown option '" + a + "'");
+    } else if (scene_path.empty()) {
+      scene_path = a;
+    } else {
+      return usage_error("more than one scene given");
+    }
+  }
+  if (scene_path.empty()) return usage_error("no scene file given");
+  tendril::Registry reg;
+  tendril::PluginLoader loader(reg);
+  auto scene = tendril::load_scene(scene_path, opt, loader, !run);
+  if (!run) {
+    std::cout << scene_path << ": valid (plugins loaded:";
+    for (const auto& l : loader.loaded()) std::cout << " " << l;
+    std::cout << ")\n";
+    return 0;
+  }
+  if (!quiet) {
+    std::cerr << "tendril: " << scene_path << ": " << scene->model.bodies().size() << " bodies, " << scene->model.num_nodes()
+              << " nodes, " << scene->model.num_equations() << " equations; output in " << scene->output_dir << "\n";
+  }
+  const auto stats = tendril::run_scene(*scene, loader, !quiet);
+  if (!quiet) {
+    std::cerr << "tendril: " << stats.stop_reason << " after " << stats.steps << " steps, " << stats.newton_iterations
+              << " Newton iterations; output in " << scene->output_dir << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "-h" || args[0] == "--help" || args[0] == "help") {
+    std::cout << kUsage;
+    return args.empty() ? 2 : 0;
+  }
+  if (args[0] == "--version") {
+    std::cout << "tendril " << TENDRIL_CLI_VERSION << " (" << tendril::kernel_fingerprint() << ")\n";
+    return 0;
+  }
+  const std::string cmd = args[0];
+  args.erase(args.begin());
+  try {
+    if (cmd == "run") return cmd_run_or_check(true, args);
+    if (cmd == "check") return cmd_run_or_check(false, args);
+    if (cmd == "plugins") return cmd_plugins(args);
+    return usage_error("unknown command '" + cmd + "'");
+  } catch (const tendril::InputError& e) {
+    std::cerr << "tendril: error: " << e.what() << "\n";
+    return 2;
+  } catch (const tendril::PluginError& e) {
+    std::cerr << "tendril: plugin error: " << e.what() << "\n";
+    return 3;
+  } catch (const std::exception& e) {
+    std::cerr << "tendril: run failed: " << e.what() << "\n";
+    return 1;
+  }
+}

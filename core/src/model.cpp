@@ -1,0 +1,136 @@
+#include "tendril/model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "tendril/error.hpp"
+
+namespace tendril {
+
+Model::Model() = default;
+Model::~Model() = default;
+Model::Model(Model&&) noexcept = default;
+Model& Model::operator=(Model&&) noexcept = default;
+
+int Model::add_body(const std::string& name, const std::string& type, const Mesh& mesh, std::unique_ptr<Element> element) {
+  if (!element) throw Error("body '" + name + "': the element factory returned nothing");
+  if (find_body(name) >= 0) throw Error("two bodies are named '" + name + "'");
+  const int dpn = element->dofs_per_node();
+  if (dpn != 3 && dpn != 6) throw Error("body '" + name + "': dofs_per_node must be 3 or 6, the element says " + std::to_string(dpn));
+  Body b;
+  b.name = name;
+  b.element_type = type;
+  b.first_node = num_nodes();
+  b.num_nodes = mesh.num_nodes();
+  b.element = std::move(element);
+  for (const auto& p : mesh.nodes) {
+    X_.insert(X_.end(), p.begin(), p.end());
+    Q_.insert(Q_.end(), {1.0, 0.0, 0.0, 0.0});
+    node_dofs_.push_back(dpn);
+  }
+  bodies_.push_back(std::move(b));
+  return int(bodies_.size()) - 1;
+}
+
+int Model::add_interaction(Interaction i) {
+  if (!i.model) throw Error("interaction '" + i.name + "': the factory returned nothing");
+  interactions_.push_back(std::move(i));
+  return int(interactions_.size()) - 1;
+}
+
+void Model::add_constraint(Constraint c) {
+  // A later constraint on the same DOF replaces an earlier one (fix, then prescribe).
+  for (auto& e : constraints_)
+    if (e.dof == c.dof) { e = std::move(c); return; }
+  constraints_.push_back(std::move(c));
+}
+
+void Model::add_load(PointLoad l) { loads_.push_back(std::move(l)); }
+
+void Model::finalize() {
+  const int n = num_nodes();
+  node_first_dof_.assign(n, 0);
+  dof_node_.clear();
+  num_dofs_ = 0;
+  for (int i = 0; i < n; ++i) {
+    node_first_dof_[i] = num_dofs_;
+    for (int k = 0; k < node_dofs_[i]; ++k) dof_node_.push_back(i);
+    num_dofs_ += node_dofs_[i];
+  }
+  for (const auto& b : bodies_) b.element->reference_orientations(Q_.data() + 4 * b.first_node);
+  for (int i = 0; i < n; ++i) {
+    double* q = Q_.data() + 4 * i;
+    const double nq = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+    if (!(nq > 0) || !std::isfinite(nq)) throw Error("node " + std::to_string(i) + ": invalid reference orientation");
+    for (int k = 0; k < 4; ++k) q[k] /= nq;
+  }
+  equation_.assign(num_dofs_, 0);
+  for (const auto& c : constraints_) {
+    if (c.dof < 0 || c.dof >= num_dofs_) throw Error("constraint on DOF " + std::to_string(c.dof) + " outside the model");
+    equation_[c.dof] = -1;
+  }
+  for (const auto& l : loads_)
+    if (l.dof < 0 || l.dof >= num_dofs_) throw Error("load on DOF " + std::to_string(l.dof) + " outside the model");
+  equation_dof_.clear();
+  for (int d = 0; d < num_dofs_; ++d)
+    if (equation_[d] == 0) {
+      equation_[d] = int(equation_dof_.size());
+      equation_dof_.push_back(d);
+    }
+  num_equations_ = int(equation_dof_.size());
+  state_.t = 0.0;
+  state_.x = X_;
+  state_.q = Q_;
+  state_.v.assign(num_dofs_, 0.0);
+  state_.a.assign(num_dofs_, 0.0);
+  state_.history.assign(bodies_.size() + interactions_.size(), {});
+}
+
+int Model::find_body(const std::string& name) const {
+  for (std::size_t i = 0; i < bodies_.size(); ++i)
+    if (bodies_[i].name == name) return int(i);
+  return -1;
+}
+
+std::vector<Contribution*> Model::contributions() const {
+  std::vector<Contribution*> c;
+  for (const auto& b : bodies_) c.push_back(b.element.get());
+  for (const auto& i : interactions_) c.push_back(i.model.get());
+  return c;
+}
+
+StateView Model::view() const {
+  StateView v;
+  v.num_nodes = num_nodes();
+  v.x = state_.x.data();
+  v.X = X_.data();
+  v.q = state_.q.data();
+  v.Q = Q_.data();
+  v.node_dofs = node_dofs_.data();
+  v.node_first_dof = node_first_dof_.data();
+  v.v = state_.v.empty() ? nullptr : state_.v.data();
+  v.a = state_.a.empty() ? nullptr : state_.a.data();
+  v.t = state_.t;
+  v.dt = state_.dt;
+  return v;
+}
+
+int Model::nearest_node(const double p[3], int body) const {
+  int lo = 0, hi = num_nodes();
+  if (body >= 0) {
+    lo = bodies_.at(body).first_node;
+    hi = lo + bodies_.at(body).num_nodes;
+  }
+  const auto& x = state_.x.empty() ? X_ : state_.x;
+  int best = -1;
+  double bd = std::numeric_limits<double>::infinity();
+  for (int i = lo; i < hi; ++i) {
+    const double dx = x[3 * i] - p[0], dy = x[3 * i + 1] - p[1], dz = x[3 * i + 2] - p[2];
+    const double d = dx * dx + dy * dy + dz * dz;
+    if (d < bd) { bd = d; best = i; }
+  }
+  return best;
+}
+
+}  // namespace tendril

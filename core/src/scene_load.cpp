@@ -1,0 +1,528 @@
+// Scene loading: parse YAML, apply --set overrides, validate every section against the kernel's
+// keys and the plugins' schemas (all problems reported together), then build the model.
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "tendril/scene.hpp"
+#include "yaml_params.hpp"
+
+namespace fs = std::filesystem;
+
+namespace tendril {
+
+using detail::at;
+using detail::Problems;
+
+namespace {
+
+const std::set<std::string> kTopKeys = {"scene", "bodies", "interactions", "integrator", "observers", "output"};
+const std::set<std::string> kBodyKeys = {"name", "element", "mesh", "boundary", "loads"};
+const char* kDofNames[6] = {"ux", "uy", "uz", "rx", "ry", "rz"};
+
+int dof_index(const std::string& s) {
+  for (int i = 0; i < 6; ++i)
+    if (s == kDofNames[i]) return i;
+  return -1;
+}
+
+// --set key.path=value: walk maps by key and sequences by index or by an entry's name/type.
+void apply_override(YAML::Node& root, const std::string& text) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0) throw InputError({"--set " + text, 0, ""}, "expected key.path=value");
+  const std::string path = text.substr(0, eq);
+  YAML::Node value;
+  try {
+    value = YAML::Load(text.substr(eq + 1));
+  } catch (const YAML::Exception& e) {
+    throw InputError({"--set " + text, 0, path}, std::string("value is not valid YAML: ") + e.msg);
+  }
+  std::vector<std::string> seg;
+  std::stringstream ss(path);
+  for (std::string s; std::getline(ss, s, '.');) seg.push_back(s);
+  YAML::Node cur = root;
+  for (std::size_t i = 0; i < seg.size(); ++i) {
+    const bool last = i + 1 == seg.size();
+    const std::string& k = seg[i];
+    if (cur.IsSequence()) {
+      YAML::Node next;
+      bool found = false;
+      char* end = nullptr;
+      const long idx = std::strtol(k.c_str(), &end, 10);
+      if (end && *end == 0 && !k.empty()) {
+        if (idx < 0 || idx >= long(cur.size()))
+          throw InputError({"--set " + text, 0, path}, "index " + k + " is outside the list (size " + std::to_string(cur.size()) + ")");
+        found = true;
+        if (last) { cur[std::size_t(idx)] = value; return; }
+        next = cur[std::size_t(idx)];
+      } else {
+        for (std::size_t j = 0; j < cur.size(); ++j) {
+          const YAML::Node e = cur[j];
+          if (e.IsMap() && ((e["name"] && e["name"].as<std::string>() == k) || (!e["name"] && e["type"] && e["type"].as<std::string>() == k))) {
+            found = true;
+            if (last) { cur[j] = value; return; }
+            next = e;
+            break;
+          }
+        }
+      }
+      if (!found) throw InputError({"--set " + text, 0, path}, "no entry '" + k + "' in this list (use an index or a name)");
+      cur.reset(next);
+    } else if (cur.IsMap() || cur.IsNull()) {
+      if (last) { cur[k] = value; return; }
+      YAML::Node next = cur[k];
+      if (!next.IsDefined() || next.IsNull()) {
+        cur[k] = YAML::Node(YAML::NodeType::Map);
+        next = cur[k];
+      }
+      cur.reset(next);
+    } else {
+      throw InputError({"--set " + text, 0, path}, "'" + k + "': the parent is a plain value, not a map or list");
+    }
+  }
+}
+
+struct NodeSelection {
+  std::vector<int> local_nodes;  // resolved at build time
+};
+
+// Resolves a boundary/load entry's node selector (nodes | near | plane | all) within a body.
+std::vector<int> select_nodes(const YAML::Node& e, const Model& model, int body, const std::string& file, const std::string& key) {
+  const Body& b = model.bodies()[body];
+  std::vector<int> nodes;
+  int selectors = 0;
+  if (e["nodes"]) {
+    ++selectors;
+    if (!e["nodes"].IsSequence()) throw InputError(at(file, e["nodes"], key + ".nodes"), "expected a list of node indices");
+    for (const auto& v : e["nodes"]) {
+      long long i;
+      try { i = v.as<long long>(); } catch (const YAML::Exception&) {
+        throw InputError(at(file, v, key + ".nodes"), "expected an integer node index");
+      }
+      if (i < 0 || i >= b.num_nodes)
+        throw InputError(at(file, v, key + ".nodes"), "node " + std::to_string(i) + " is outside body '" + b.name + "' (0.." +
+                                                          std::to_string(b.num_nodes - 1) + ")");
+      nodes.push_back(b.first_node + int(i));
+    }
+  }
+  if (e["near"]) {
+    ++selectors;
+    const YAML::Node n = e["near"];
+    if (!n.IsSequence() || n.size() != 3) throw InputError(at(file, n, key + ".near"), "expected a point [x, y, z]");
+    double p[3];
+    for (int k = 0; k < 3; ++k) p[k] = n[k].as<double>();
+    nodes.push_back(model.nearest_node(p, body));
+  }
+  if (e["plane"]) {
+    ++selectors;
+    const YAML::Node n = e["plane"];
+    if (!n.IsMap() || !n["axis"] || !n["at"]) throw InputError(at(file, n, key + ".plane"), "expected {axis: x|y|z, at: value, tol: 1e-9}");
+    const std::string ax = n["axis"].as<std::string>();
+    const int a = ax == "x" ? 0 : ax == "y" ? 1 : ax == "z" ? 2 : -1;
+    if (a < 0) throw InputError(at(file, n["axis"], key + ".plane.axis"), "axis must be x, y or z");
+    const double v = n["at"].as<double>();
+    const double tol = n["tol"] ? n["tol"].as<double>() : 1e-9;
+    const auto& X = model.reference_positions();
+    for (int i = b.first_node; i < b.first_node + b.num_nodes; ++i)
+      if (std::fabs(X[3 * i + a] - v) <= tol) nodes.push_back(i);
+    if (nodes.empty()) throw InputError(at(file, n, key + ".plane"), "no node of body '" + b.name + "' lies on this plane");
+  }
+  if (e["all"]) {
+    ++selectors;
+    for (int i = b.first_node; i < b.first_node + b.num_nodes; ++i) nodes.push_back(i);
+  }
+  if (selectors != 1) throw InputError(at(file, e, key), "give exactly one node selector: nodes, near, plane or all");
+  return nodes;
+}
+
+void check_keys(const YAML::Node& n, const std::set<std::string>& allowed, const std::string& file, const std::string& key,
+                const std::string& what, Problems& problems) {
+  if (!n.IsMap()) {
+    problems.add(at(file, n, key), "expected a map for " + what);
+    return;
+  }
+  for (auto it = n.begin(); it != n.end(); ++it) {
+    const std::string k = it->first.as<std::string>();
+    if (!allowed.count(k)) {
+      std::string known;
+      for (const auto& a : allowed) known += (known.empty() ? "" : ", ") + a;
+      problems.add(at(file, it->first, key + "." + k), "unknown key '" + k + "' for " + what + "; known keys: " + known);
+    }
+  }
+}
+
+std::string str_of(const YAML::Node& n) { return n && n.IsScalar() ? n.as<std::string>() : std::string(); }
+
+class SceneBuilder {
+ public:
+  SceneBuilder(YAML::Node root, std::string file, std::string dir, PluginLoader& plugins)
+      : root_(std::move(root)), file_(std::move(file)), dir_(std::move(dir)), plugins_(plugins) {}
+
+  std::unique_ptr<LoadedScene> build(const SceneOptions& opt, bool need_run_parts, bool only_validate) {
+    auto scene = std::make_unique<LoadedScene>();
+    scene->file = file_;
+    validate(need_run_parts);
+    problems_.throw_if_any();
+    if (only_validate) {
+      scene->output_dir = output_dir(opt);
+      return scene;
+    }
+    scene->output_dir = output_dir(opt);
+    build_model(scene->model);
+    if (need_run_parts) build_run_parts(*scene);
+    return scene;
+  }
+
+ private:
+  std::string output_dir(const SceneOptions& opt) const {
+    if (!opt.output_dir.empty()) return opt.output_dir;
+    if (root_["output"] && root_["output"].IsScalar()) return root_["output"].as<std::string>();
+    return "out/" + fs::path(file_).stem().string();
+  }
+
+  const TypeInfo* require(Kind kind, const YAML::Node& type_node, const std::string& key) {
+    const std::string type = str_of(type_node);
+    if (type.empty()) {
+      problems_.add(at(file_, type_node, key), std::string("expected the name of a ") + to_string(kind) + " type");
+      return nullptr;
+    }
+    try {
+      plugins_.require(kind, type, at(file_, type_node, key));
+    } catch (const InputError& e) {
+      problems_.add(e);
+      return nullptr;
+    } catch (const PluginError& e) {
+      throw PluginError(at(file_, type_node, key).str() + ": " + e.what());
+    }
+    return plugins_.registry().find(kind, type);
+  }
+
+  void validate(bool need_run_parts) {
+    if (!root_.IsMap()) {
+      problems_.add(at(file_, root_, ""), "a scene is a map with keys bodies, interactions, integrator, observers, output");
+      return;
+    }
+    check_keys(root_, kTopKeys, file_, "", "a scene", problems_);
+    const YAML::Node bodies = root_["bodies"];
+    if (!bodies || !bodies.IsSequence() || bodies.size() == 0) {
+      problems_.add(at(file_, bodies ? bodies : root_, "bodies"), "a scene needs a non-empty list 'bodies'");
+    } else {
+      std::set<std::string> names;
+      for (std::size_t i = 0; i < bodies.size(); ++i) validate_body(bodies[i], "bodies." + std::to_string(i), names);
+    }
+    if (const YAML::Node in = root_["interactions"]) {
+      if (!in.IsSequence()) problems_.add(at(file_, in, "interactions"), "expected a list");
+      else
+        for (std::size_t i = 0; i < in.size(); ++i) {
+          const std::string key = "interactions." + std::to_string(i);
+          const YAML::Node e = in[i];
+          if (!e.IsMap()) { problems_.add(at(file_, e, key), "expected a map with 'type'"); continue; }
+          const TypeInfo* t = require(Kind::Interaction, e["type"], key + ".type");
+          if (e["bodies"]) {
+            if (!e["bodies"].IsSequence()) problems_.add(at(file_, e["bodies"], key + ".bodies"), "expected a list of body names");
+            else
+              for (const auto& b : e["bodies"])
+                if (!has_body(str_of(b))) problems_.add(at(file_, b, key + ".bodies"), "no body named '" + str_of(b) + "'");
+          }
+          if (t) params_[key] = detail::read_params(e, t->schema, {"type", "name", "bodies"}, file_, key,
+                                                    "interaction type '" + t->name + "'", problems_);
+        }
+    }
+    const YAML::Node integ = root_["integrator"];
+    if (integ) {
+      if (!integ.IsMap()) problems_.add(at(file_, integ, "integrator"), "expected a map with 'type'");
+      else if (const TypeInfo* t = require(Kind::Integrator, integ["type"], "integrator.type"))
+        params_["integrator"] = detail::read_params(integ, t->schema, {"type"}, file_, "integrator",
+                                                    "integrator type '" + t->name + "'", problems_);
+    } else if (need_run_parts) {
+      problems_.add(at(file_, root_, "integrator"), "a scene needs an 'integrator' (e.g. {type: static})");
+    }
+    if (const YAML::Node obs = root_["observers"]) {
+      if (!obs.IsSequence()) problems_.add(at(file_, obs, "observers"), "expected a list");
+      else
+        for (std::size_t i = 0; i < obs.size(); ++i) {
+          const std::string key = "observers." + std::to_string(i);
+          const YAML::Node e = obs[i];
+          if (!e.IsMap()) { problems_.add(at(file_, e, key), "expected a map with 'type'"); continue; }
+          const TypeInfo* t = require(Kind::Observer, e["type"], key + ".type");
+          if (e["every"]) {
+            long long ev = 0;
+            try { ev = e["every"].as<long long>(); } catch (const YAML::Exception&) { ev = 0; }
+            if (ev < 1) problems_.add(at(file_, e["every"], key + ".every"), "'every' must be an integer >= 1");
+          }
+          if (t) params_[key] = detail::read_params(e, t->schema, {"type", "name", "every"}, file_, key,
+                                                    "observer type '" + t->name + "'", problems_);
+        }
+    }
+    if (const YAML::Node out = root_["output"]; out && !out.IsScalar())
+      problems_.add(at(file_, out, "output"), "expected a folder name");
+  }
+
+  bool has_body(const std::string& n) const {
+    const YAML::Node bodies = root_["bodies"];
+    if (!bodies || !bodies.IsSequence()) return false;
+    for (const auto& b : bodies)
+      if (b.IsMap() && str_of(b["name"]) == n) return true;
+    return false;
+  }
+
+  void validate_body(const YAML::Node& b, const std::string& key, std::set<std::string>& names) {
+    if (!b.IsMap()) { problems_.add(at(file_, b, key), "expected a map with name, element, mesh"); return; }
+    const std::string name = str_of(b["name"]);
+    if (name.empty()) problems_.add(at(file_, b, key + ".name"), "every body needs a 'name'");
+    else if (!names.insert(name).second) problems_.add(at(file_, b["name"], key + ".name"), "two bodies are named '" + name + "'");
+    const TypeInfo* t = require(Kind::Element, b["element"], key + ".element");
+    if (t) params_[key] = detail::read_params(b, t->schema, kBodyKeys, file_, key, "element type '" + t->name + "'", problems_);
+    const YAML::Node mesh = b["mesh"];
+    if (!mesh || !mesh.IsMap()) {
+      problems_.add(at(file_, mesh ? mesh : b, key + ".mesh"), "every body needs a 'mesh' map with a 'generator'");
+    } else if (const TypeInfo* g = require(Kind::MeshGenerator, mesh["generator"], key + ".mesh.generator")) {
+      params_[key + ".mesh"] = detail::read_params(mesh, g->schema, {"generator"}, file_, key + ".mesh",
+                                                   "mesh generator '" + g->name + "'", problems_);
+    }
+    validate_entries(b["boundary"], key + ".boundary", {"nodes", "near", "plane", "all", "fix", "prescribe"}, true);
+    validate_entries(b["loads"], key + ".loads", {"nodes", "near", "plane", "all", "force", "moment", "scale"}, false);
+  }
+
+  void validate_entries(const YAML::Node& list, const std::string& key, const std::set<std::string>& allowed, bool boundary) {
+    if (!list) return;
+    if (!list.IsSequence()) { problems_.add(at(file_, list, key), "expected a list"); return; }
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string k = key + "." + std::to_string(i);
+      const YAML::Node e = list[i];
+      check_keys(e, allowed, file_, k, boundary ? "a boundary condition" : "a load", problems_);
+      if (!e.IsMap()) continue;
+      if (boundary) {
+        if (!e["fix"] && !e["prescribe"]) problems_.add(at(file_, e, k), "a boundary condition needs 'fix' or 'prescribe'");
+        if (const YAML::Node f = e["fix"]) {
+          if (f.IsScalar()) {
+            const std::string s = f.as<std::string>();
+            if (s != "all" && s != "translations" && s != "rotations" && dof_index(s) < 0)
+              problems_.add(at(file_, f, k + ".fix"), "'" + s + "': expected all, translations, rotations or a list of ux uy uz rx ry rz");
+          } else if (f.IsSequence()) {
+            for (const auto& d : f)
+              if (dof_index(str_of(d)) < 0) problems_.add(at(file_, d, k + ".fix"), "'" + str_of(d) + "' is not a DOF (ux uy uz rx ry rz)");
+          } else {
+            problems_.add(at(file_, f, k + ".fix"), "expected a list of DOF names");
+          }
+        }
+        if (const YAML::Node p = e["prescribe"]) {
+          const YAML::Node items = p.IsSequence() ? p : YAML::Node();
+          auto check_one = [&](const YAML::Node& m, const std::string& mk) {
+            check_keys(m, {"dof", "value"}, file_, mk, "a prescribed DOF", problems_);
+            if (!m.IsMap()) return;
+            if (dof_index(str_of(m["dof"])) < 0) problems_.add(at(file_, m["dof"] ? m["dof"] : m, mk + ".dof"), "expected dof: ux|uy|uz|rx|ry|rz");
+            if (!m["value"]) problems_.add(at(file_, m, mk + ".value"), "missing 'value' (a number or a time function)");
+            else detail::read_time_function(m["value"], file_, mk + ".value", problems_);
+          };
+          if (p.IsSequence())
+            for (std::size_t j = 0; j < items.size(); ++j) check_one(items[j], k + ".prescribe." + std::to_string(j));
+          else
+            check_one(p, k + ".prescribe");
+        }
+      } else {
+        if (!e["force"] && !e["moment"]) problems_.add(at(file_, e, k), "a load needs 'force' or 'moment'");
+        for (const char* f : {"force", "moment"}) {
+          const YAML::Node v = e[f];
+          if (!v) continue;
+          bool ok = v.IsSequence() && v.size() == 3;
+          for (std::size_t j = 0; ok && j < 3; ++j) {
+            double d;
+            try { d = v[j].as<double>(); } catch (const YAML::Exception&) { ok = false; break; }
+            ok = std::isfinite(d);
+          }
+          if (!ok) problems_.add(at(file_, v, k + "." + f), std::string("expected ") + f + " as 3 finite numbers [x, y, z]");
+        }
+        if (e["scale"]) detail::read_time_function(e["scale"], file_, k + ".scale", problems_);
+      }
+    }
+  }
+
+  void build_model(Model& model) {
+    const YAML::Node bodies = root_["bodies"];
+    const auto& reg = plugins_.registry();
+    for (std::size_t i = 0; i < bodies.size(); ++i) {
+      const std::string key = "bodies." + std::to_string(i);
+      const YAML::Node b = bodies[i];
+      const std::string name = str_of(b["name"]), type = str_of(b["element"]);
+      const TypeInfo* gen = reg.find(Kind::MeshGenerator, str_of(b["mesh"]["generator"]));
+      Mesh mesh = gen->mesh_generator(params_.at(key + ".mesh"), dir_);
+      if (mesh.num_nodes() == 0) throw InputError(at(file_, b["mesh"], key + ".mesh"), "the mesh has no nodes");
+      const TypeInfo* t = reg.find(Kind::Element, type);
+      ElementArgs args{params_.at(key), mesh, model.num_nodes(), name};
+      model.add_body(name, type, mesh, t->element(args));
+    }
+    if (const YAML::Node in = root_["interactions"]) {
+      for (std::size_t i = 0; i < in.size(); ++i) {
+        const std::string key = "interactions." + std::to_string(i);
+        const YAML::Node e = in[i];
+        Interaction inter;
+        inter.type = str_of(e["type"]);
+        inter.name = e["name"] ? str_of(e["name"]) : inter.type;
+        std::vector<BodyRef> refs;
+        for (std::size_t b = 0; b < model.bodies().size(); ++b) {
+          const Body& body = model.bodies()[b];
+          bool use = !e["bodies"];
+          if (e["bodies"])
+            for (const auto& n : e["bodies"]) use = use || str_of(n) == body.name;
+          if (!use) continue;
+          inter.bodies.push_back(int(b));
+          refs.push_back({body.name, body.first_node, body.num_nodes, body.element.get()});
+        }
+        InteractionArgs args{params_.at(key), refs};
+        inter.model = reg.find(Kind::Interaction, inter.type)->interaction(args);
+        model.add_interaction(std::move(inter));
+      }
+    }
+    // Boundary conditions and loads need node positions, so they come after the bodies.
+    for (std::size_t i = 0; i < bodies.size(); ++i) {
+      const std::string key = "bodies." + std::to_string(i);
+      const YAML::Node b = bodies[i];
+      const int body = int(i);
+      const int dpn = model.bodies()[body].element->dofs_per_node();
+      auto dof_of = [&](int node, int local, const YAML::Node& where, const std::string& k) {
+        if (local >= dpn)
+          throw InputError(at(file_, where, k), "'" + std::string(kDofNames[local]) + "': body '" + model.bodies()[body].name +
+                                                    "' has no rotational DOFs (element '" + model.bodies()[body].element_type + "')");
+        int first = 0;
+        for (int n = 0; n < node; ++n) first += model_node_dofs(model, n);
+        return first + local;
+      };
+      if (const YAML::Node list = b["boundary"]) {
+        for (std::size_t j = 0; j < list.size(); ++j) {
+          const std::string k = key + ".boundary." + std::to_string(j);
+          const YAML::Node e = list[j];
+          const auto nodes = select_nodes(e, model, body, file_, k);
+          if (const YAML::Node f = e["fix"]) {
+            std::vector<int> locals;
+            if (f.IsScalar()) {
+              const std::string s = f.as<std::string>();
+              if (s == "all") for (int d = 0; d < dpn; ++d) locals.push_back(d);
+              else if (s == "translations") locals = {0, 1, 2};
+              else if (s == "rotations") locals = {3, 4, 5};
+              else locals = {dof_index(s)};
+            } else {
+              for (const auto& d : f) locals.push_back(dof_index(str_of(d)));
+            }
+            for (int n : nodes)
+              for (int l : locals) model.add_constraint({dof_of(n, l, f, k + ".fix"), nullptr});
+          }
+          if (const YAML::Node p = e["prescribe"]) {
+            auto add_one = [&](const YAML::Node& m, const std::string& mk) {
+              Problems pr;
+              auto tf = detail::read_time_function(m["value"], file_, mk + ".value", pr);
+              pr.throw_if_any();
+              const int l = dof_index(str_of(m["dof"]));
+              for (int n : nodes) model.add_constraint({dof_of(n, l, m["dof"], mk + ".dof"), tf});
+            };
+            if (p.IsSequence())
+              for (std::size_t q = 0; q < p.size(); ++q) add_one(p[q], k + ".prescribe." + std::to_string(q));
+            else
+              add_one(p, k + ".prescribe");
+          }
+        }
+      }
+      if (const YAML::Node list = b["loads"]) {
+        for (std::size_t j = 0; j < list.size(); ++j) {
+          const std::string k = key + ".loads." + std::to_string(j);
+          const YAML::Node e = list[j];
+          const auto nodes = select_nodes(e, model, body, file_, k);
+          TimeFunctionPtr scale;
+          if (e["scale"]) {
+            Problems pr;
+            scale = detail::read_time_function(e["scale"], file_, k + ".scale", pr);
+            pr.throw_if_any();
+          }
+          for (int part = 0; part < 2; ++part) {
+            const YAML::Node v = e[part == 0 ? "force" : "moment"];
+            if (!v) continue;
+            for (int c = 0; c < 3; ++c) {
+              const double mag = v[c].as<double>();
+              if (mag == 0) continue;
+              for (int n : nodes)
+                model.add_load({dof_of(n, 3 * part + c, v, k + (part == 0 ? ".force" : ".moment")), mag, scale});
+            }
+          }
+        }
+      }
+    }
+    model.finalize();
+  }
+
+  // DOF count of a node before Model::finalize() numbered them.
+  static int model_node_dofs(const Model& model, int node) {
+    for (const auto& b : model.bodies())
+      if (node >= b.first_node && node < b.first_node + b.num_nodes) return b.element->dofs_per_node();
+    return 3;
+  }
+
+  void build_run_parts(LoadedScene& scene) {
+    const auto& reg = plugins_.registry();
+    const YAML::Node integ = root_["integrator"];
+    scene.integrator_type = str_of(integ["type"]);
+    scene.integrator = reg.find(Kind::Integrator, scene.integrator_type)->integrator(IntegratorArgs{params_.at("integrator")});
+    if (const YAML::Node obs = root_["observers"]) {
+      std::set<std::string> names;
+      for (std::size_t i = 0; i < obs.size(); ++i) {
+        const std::string key = "observers." + std::to_string(i);
+        const YAML::Node e = obs[i];
+        ObserverSlot slot;
+        slot.type = str_of(e["type"]);
+        slot.name = e["name"] ? str_of(e["name"]) : slot.type;
+        if (!names.insert(slot.name).second)
+          throw InputError(at(file_, e, key + ".name"), "two observers are named '" + slot.name + "': give one a 'name'");
+        slot.every = e["every"] ? int(e["every"].as<long long>()) : 1;
+        slot.observer = reg.find(Kind::Observer, slot.type)->observer(
+            ObserverArgs{params_.at(key), scene.model, slot.name, scene.output_dir});
+        scene.observers.push_back(std::move(slot));
+      }
+    }
+  }
+
+  YAML::Node root_;
+  std::string file_, dir_;
+  PluginLoader& plugins_;
+  Problems problems_;
+  std::map<std::string, Params> params_;
+};
+
+YAML::Node parse(const std::string& text, const std::string& name) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw InputError({name, e.mark.line + 1, ""}, "YAML syntax error: " + e.msg);
+  }
+}
+
+std::unique_ptr<LoadedScene> load(const std::string& text, const std::string& name, const std::string& dir, const SceneOptions& opt,
+                                  PluginLoader& plugins, bool need_run_parts, bool only_validate) {
+  YAML::Node root = parse(text, name);
+  for (const auto& o : opt.overrides) apply_override(root, o);
+  SceneBuilder b(root, name, dir, plugins);
+  return b.build(opt, need_run_parts, only_validate);
+}
+
+}  // namespace
+
+std::unique_ptr<LoadedScene> load_scene(const std::string& path, const SceneOptions& options, PluginLoader& plugins, bool only_validate) {
+  std::ifstream in(path);
+  if (!in) throw InputError({path, 0, ""}, "cannot open the scene file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return load(ss.str(), path, fs::path(path).parent_path().string(), options, plugins, true, only_validate);
+}
+
+std::unique_ptr<LoadedScene> load_scene_text(const std::string& yaml, const std::string& name, const SceneOptions& options,
+                                             PluginLoader& plugins, bool only_validate) {
+  return load(yaml, name, "", options, plugins, true, only_validate);
+}
+
+Model build_model_text(const std::string& yaml, const std::string& name, PluginLoader& plugins) {
+  auto s = load(yaml, name, "", SceneOptions{}, plugins, false, false);
+  return std::move(s->model);
+}
+
+}  // namespace tendril

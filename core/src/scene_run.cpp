@@ -1,0 +1,169 @@
+// Running a scene: the Run the integrator drives, observers called after accepted steps,
+// a progress line on a terminal (plain log lines otherwise), SIGINT/SIGTERM as a clean stop.
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "tendril/output.hpp"
+#include "tendril/scene.hpp"
+
+namespace tendril {
+namespace {
+
+std::atomic<int> g_signal{0};
+extern "C" void on_signal(int s) { g_signal = s; }
+
+std::string fmt(double v, int prec = 4) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*g", prec, v);
+  return b;
+}
+
+std::string duration(double s) {
+  if (!(s >= 0) || s > 1e7) return "?";
+  char b[32];
+  if (s < 60) std::snprintf(b, sizeof b, "%.0fs", s);
+  else if (s < 3600) std::snprintf(b, sizeof b, "%dm%02ds", int(s) / 60, int(s) % 60);
+  else std::snprintf(b, sizeof b, "%dh%02dm", int(s) / 3600, (int(s) / 60) % 60);
+  return b;
+}
+
+class RunImpl final : public Run {
+ public:
+  RunImpl(LoadedScene& scene, PluginLoader& plugins, bool terminal)
+      : scene_(scene), plugins_(plugins), system_(scene.model, timers_), terminal_(terminal),
+        start_(std::chrono::steady_clock::now()) {}
+
+  System& system() override { return system_; }
+  const System& system() const override { return system_; }
+  RunStats& stats() override { return stats_; }
+  const RunStats& stats() const override { return stats_; }
+  Timers& timers() override { return timers_; }
+  const std::string& output_dir() const override { return scene_.output_dir; }
+  const std::string& scene_file() const override { return scene_.file; }
+  std::vector<std::string> loaded_plugins() const override { return plugins_.loaded(); }
+  bool stop_requested() const override { return g_signal != 0; }
+
+  void step_accepted(const StepInfo& info) override {
+    last_ = info;
+    have_last_ = true;
+    if (info.step > 0) stats_.steps = std::max(stats_.steps, info.step);
+    for (std::size_t i = 0; i < scene_.observers.size(); ++i) {
+      auto& o = scene_.observers[i];
+      if (info.final || info.step % o.every == 0) {
+        o.observer->observe(*this, info);
+        last_observed_[i] = info.step;
+      }
+    }
+    progress(info);
+  }
+
+  void set_progress(double f) override { fraction_ = f; }
+
+  void log(const std::string& line) override {
+    clear_progress();
+    std::cerr << "[" << fmt(elapsed(), 4) << " s] " << line << std::endl;
+  }
+
+  void begin() {
+    last_observed_.assign(scene_.observers.size(), -1);
+    for (auto& o : scene_.observers) o.observer->begin(*this);
+  }
+
+  // Delivers the last state to observers that skipped it (every: N), then ends them.
+  void end(bool success) {
+    clear_progress();
+    for (std::size_t i = 0; i < scene_.observers.size(); ++i) {
+      auto& o = scene_.observers[i];
+      try {
+        if (have_last_ && last_observed_[i] != last_.step) {
+          StepInfo f = last_;
+          f.final = true;
+          o.observer->observe(*this, f);
+        }
+        o.observer->end(*this, success);
+      } catch (const std::exception& e) {
+        std::cerr << "observer '" << o.name << "' failed to finish: " << e.what() << std::endl;
+        if (success) throw;
+      }
+    }
+  }
+
+  double elapsed() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+
+ private:
+  void progress(const StepInfo& info) {
+    const double now = elapsed();
+    std::ostringstream line;
+    line << "t=" << fmt(info.time, 6) << " step " << info.step << " dt=" << fmt(info.dt, 3) << " newton " << info.newton_iterations;
+    if (fraction_ > 0 && fraction_ <= 1) line << " " << int(100 * fraction_) << "% ETA " << duration(now * (1 - fraction_) / fraction_);
+    if (terminal_) {
+      if (now - last_print_ < 0.1 && !info.final) return;
+      std::string s = line.str();
+      std::cerr << "\r" << s << std::string(s.size() < width_ ? width_ - s.size() : 0, ' ') << std::flush;
+      width_ = s.size();
+      shown_ = true;
+    } else {
+      if (now - last_print_ < 5.0 && !info.final && info.step != 0) return;
+      std::cerr << "[" << fmt(now, 4) << " s] " << line.str() << std::endl;
+    }
+    last_print_ = now;
+  }
+  void clear_progress() {
+    if (shown_) std::cerr << "\r" << std::string(width_, ' ') << "\r" << std::flush;
+    shown_ = false;
+  }
+
+  LoadedScene& scene_;
+  PluginLoader& plugins_;
+  Timers timers_;
+  System system_;
+  RunStats stats_;
+  bool terminal_;
+  std::chrono::steady_clock::time_point start_;
+  StepInfo last_;
+  bool have_last_ = false;
+  std::vector<int> last_observed_;
+  double fraction_ = 0, last_print_ = -1e9;
+  std::size_t width_ = 0;
+  bool shown_ = false;
+};
+
+}  // namespace
+
+RunStats run_scene(LoadedScene& scene, PluginLoader& plugins, bool progress_on_terminal) {
+  make_directories(scene.output_dir);
+  g_signal = 0;
+  auto old_int = std::signal(SIGINT, on_signal);
+  auto old_term = std::signal(SIGTERM, on_signal);
+  RunImpl run(scene, plugins, progress_on_terminal && ::isatty(2));
+  try {
+    run.begin();
+    scene.integrator->run(run);
+    if (g_signal) run.stats().stop_reason = "stopped by signal " + std::to_string(int(g_signal));
+    if (run.stats().stop_reason.empty()) run.stats().stop_reason = "completed";
+    run.end(true);
+  } catch (...) {
+    std::signal(SIGINT, old_int);
+    std::signal(SIGTERM, old_term);
+    try {
+      std::rethrow_exception(std::current_exception());
+    } catch (const std::exception& e) {
+      run.stats().stop_reason = std::string("failed: ") + e.what();
+    } catch (...) {
+      run.stats().stop_reason = "failed";
+    }
+    run.end(false);
+    throw;
+  }
+  std::signal(SIGINT, old_int);
+  std::signal(SIGTERM, old_term);
+  return run.stats();
+}
+
+}  // namespace tendril

@@ -1,0 +1,37 @@
+#pragma once
+// Internal: turning YAML nodes into checked Params against a Schema, with file:line:key errors.
+#include <yaml-cpp/yaml.h>
+
+#include <set>
+#include <string>
+#include <vector>
+
+#include "tendril/error.hpp"
+#include "tendril/params.hpp"
+
+namespace tendril::detail {
+
+// Collects every input problem of a scene, so the user sees them all at once.
+class Problems {
+ public:
+  void add(InputError e) { errors_.push_back(std::move(e)); }
+  void add(const SourceLocation& where, const std::string& what) { errors_.emplace_back(where, what); }
+  bool empty() const { return errors_.empty(); }
+  // Throws one InputError whose message lists every problem, one per line.
+  void throw_if_any() const;
+
+ private:
+  std::vector<InputError> errors_;
+};
+
+SourceLocation at(const std::string& file, const YAML::Node& node, const std::string& key);
+
+// Validates map `node` against `schema`; keys in `reserved` belong to the caller and are
+// skipped. `prefix` is the dotted path of `node` in the scene (for messages).
+Params read_params(const YAML::Node& node, const Schema& schema, const std::set<std::string>& reserved,
+                   const std::string& file, const std::string& prefix, const std::string& what, Problems& problems);
+
+// A time function from a number or a {type: ...} map.
+TimeFunctionPtr read_time_function(const YAML::Node& node, const std::string& file, const std::string& key, Problems& problems);
+
+}  // namespace tendril::detail
