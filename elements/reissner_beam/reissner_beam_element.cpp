@@ -1,0 +1,170 @@
+#include "reissner_beam_element.hpp"
+
+#include <cmath>
+
+#include <tendril/error.hpp>
+
+#include "reference_triads.hpp"
+
+namespace tendril::beam {
+namespace {
+
+Vec3 position(const double* x, int node) { return Vec3(x[3 * node], x[3 * node + 1], x[3 * node + 2]); }
+
+}  // namespace
+
+ReissnerBeamElement::ReissnerBeamElement(const ElementArgs& args, BeamProperties props)
+    : Element(args), props_(std::move(props)) {
+  const Mesh& m = mesh();
+  if (m.nodes_per_cell != 2)
+    throw Error("reissner_beam body '" + args.body_name + "': cells must have 2 nodes, the mesh has " +
+                std::to_string(m.nodes_per_cell));
+  std::vector<Vec3> X;
+  for (const auto& p : m.nodes) X.emplace_back(p[0], p[1], p[2]);
+  if (!m.orientations.empty()) {
+    for (const auto& q : m.orientations) triads_.push_back(quat_to_matrix(q.data()));
+  } else {
+    try {
+      triads_ = reference_triads(X, m.cells, m.closed, props_.normal);
+    } catch (const std::exception& e) {
+      throw Error("reissner_beam body '" + args.body_name + "': " + e.what());
+    }
+  }
+  double s = 0;
+  for (int c = 0; c < m.num_cells(); ++c) {
+    const int a = m.cells[2 * c], b = m.cells[2 * c + 1];
+    const double L = (X[b] - X[a]).norm();
+    if (!(L > 0))
+      throw Error("reissner_beam body '" + args.body_name + "': element " + std::to_string(c) + " has zero length");
+    Mat3 E0;
+    try {
+      E0 = reference_element_frame(X[a], X[b], triads_[a], triads_[b]);
+    } catch (const std::exception&) {
+      throw Error("reissner_beam body '" + args.body_name + "': element " + std::to_string(c) +
+                  ": the nodal triads' second directors are parallel to the element");
+    }
+    offset1_.push_back(triads_[a].transpose() * E0);
+    offset2_.push_back(triads_[b].transpose() * E0);
+    mesh_length_.push_back(L);
+    bool grows = true;
+    if (props_.growth_nodes)
+      grows = a >= props_.growth_nodes->first && a <= props_.growth_nodes->second &&
+              b >= props_.growth_nodes->first && b <= props_.growth_nodes->second;
+    if (props_.growth_arclength) {
+      const double mid = s + 0.5 * L;
+      grows = grows && mid >= props_.growth_arclength->first && mid <= props_.growth_arclength->second;
+    }
+    grows_.push_back(grows);
+    s += L;
+    couplings_.add({first_node() + a, first_node() + b});
+  }
+}
+
+void ReissnerBeamElement::reference_orientations(double* Q) const {
+  for (std::size_t i = 0; i < triads_.size(); ++i) {
+    const Eigen::Quaterniond q(triads_[i]);
+    Q[4 * i] = q.w();
+    Q[4 * i + 1] = q.x();
+    Q[4 * i + 2] = q.y();
+    Q[4 * i + 3] = q.z();
+  }
+}
+
+double ReissnerBeamElement::reference_length(int cell, double t) const {
+  if (!props_.growth || !grows_[cell]) return mesh_length_[cell];
+  return props_.growth->value(t) * mesh_length_[cell];
+}
+
+void ReissnerBeamElement::evaluate_cell(const StateView& state, int c, bool gradient, bool tangent,
+                                        CorotationalResult& r) const {
+  const int* nodes = couplings_.group(c);
+  const double L = reference_length(c, state.t);
+  const LocalBeam local(props_.stiffness, L);
+  evaluate_corotational(position(state.x, nodes[0]), position(state.x, nodes[1]),
+                        quat_to_matrix(state.rot(nodes[0])), quat_to_matrix(state.rot(nodes[1])),
+                        offset1_[c], offset2_[c], local, L, gradient, tangent, r);
+}
+
+void ReissnerBeamElement::evaluate(const StateView& state, LocalSink& sink) {
+  const EvalRequest& want = sink.request();
+  double energy[4] = {0, 0, 0, 0};
+  CorotationalResult r;
+  for (int c = 0; c < couplings_.size(); ++c) {
+    evaluate_cell(state, c, want.force, want.tangent, r);
+    for (int k = 0; k < 4; ++k) energy[k] += r.energy[k];
+    // The tangent is symmetric, so Eigen's column-major array is also the row-major one.
+    if (want.force || want.tangent)
+      sink.add(c, want.force ? r.gradient.data() : nullptr, want.tangent ? r.tangent.data() : nullptr);
+  }
+  if (want.energy)
+    for (int k = 0; k < 4; ++k) sink.add_energy(k, energy[k]);
+}
+
+void ReissnerBeamElement::mass(const StateView& state, LocalSink& sink) {
+  // Translational: lumped (rho A L / 2 per node) or consistent (rho A L / 6 [2 1; 1 2]).
+  // Rotational: lumped, the spatial inertia R diag(rho J, rho I1, rho I2) R^T L / 2 of the
+  // node's current triad (angular velocities are spatial).
+  const Eigen::Vector3d J(props_.rotary_inertia[0], props_.rotary_inertia[1], props_.rotary_inertia[2]);
+  for (int c = 0; c < couplings_.size(); ++c) {
+    const int* nodes = couplings_.group(c);
+    const double L = reference_length(c, state.t), m = props_.mass_per_length * L;
+    Mat12 M = Mat12::Zero();
+    for (int i = 0; i < 2; ++i) {
+      const Mat3 R = quat_to_matrix(state.rot(nodes[i]));
+      M.block<3, 3>(6 * i + 3, 6 * i + 3) = 0.5 * L * R * J.asDiagonal() * R.transpose();
+    }
+    if (props_.consistent_mass) {
+      for (int i = 0; i < 2; ++i)
+        for (int j = 0; j < 2; ++j) M.block<3, 3>(6 * i, 6 * j) = (i == j ? m / 3 : m / 6) * Mat3::Identity();
+    } else {
+      M.block<3, 3>(0, 0) = M.block<3, 3>(6, 6) = 0.5 * m * Mat3::Identity();
+    }
+    sink.add(c, nullptr, M.data());
+  }
+}
+
+OutputGeometry ReissnerBeamElement::output(const StateView& state) const {
+  OutputGeometry out;
+  out.vtk_cell_type = 3;
+  out.nodes_per_cell = 2;
+  out.cells = mesh().cells;
+  OutputField d[3] = {{"d1", 3, {}}, {"d2", 3, {}}, {"d3", 3, {}}};
+  for (int i = 0; i < mesh().num_nodes(); ++i) {
+    const Mat3 R = quat_to_matrix(state.rot(first_node() + i));
+    for (int k = 0; k < 3; ++k)
+      for (int j = 0; j < 3; ++j) d[k].values.push_back(R(j, k));
+  }
+  out.point_fields = {d[0], d[1], d[2]};
+  // Per element: curvature |(k2, k3)| and twist k1 of the Darboux vector log(R1^T R2) / L
+  // (material components); twist_squared = (twist - reference twist)^2, the paper's
+  // theta_3^2 (its integral is 2 U_torsion / GJ); axial strain u / L; energy densities.
+  OutputField curvature{"curvature", 1, {}}, twist{"twist", 1, {}}, twist2{"twist_squared", 1, {}},
+      strain{"axial_strain", 1, {}};
+  OutputField dens[4] = {{"bending_energy_density", 1, {}}, {"torsion_energy_density", 1, {}},
+                         {"axial_energy_density", 1, {}}, {"shear_energy_density", 1, {}}};
+  CorotationalResult r;
+  for (int c = 0; c < couplings_.size(); ++c) {
+    const int* nodes = couplings_.group(c);
+    const double L = reference_length(c, state.t);
+    evaluate_cell(state, c, false, false, r);
+    const Vec3 k = rotation_log(quat_to_matrix(state.rot(nodes[0])).transpose() * quat_to_matrix(state.rot(nodes[1]))) / L;
+    curvature.values.push_back(std::hypot(k.y(), k.z()));
+    twist.values.push_back(k.x());
+    const double dtwist = (r.theta2.x() - r.theta1.x()) / L;
+    twist2.values.push_back(dtwist * dtwist);
+    strain.values.push_back(r.elongation / L);
+    for (int p = 0; p < 4; ++p) dens[p].values.push_back(r.energy[p] / L);
+  }
+  out.cell_fields = {curvature, twist, twist2, strain, dens[0], dens[1], dens[2], dens[3]};
+  return out;
+}
+
+ContactPrimitives ReissnerBeamElement::contact_primitives(const StateView&) const {
+  ContactPrimitives p;
+  if (props_.contact_radius <= 0) return p;
+  for (int c = 0; c < couplings_.size(); ++c)
+    p.segments.push_back({couplings_.group(c)[0], couplings_.group(c)[1], props_.contact_radius});
+  return p;
+}
+
+}  // namespace tendril::beam
