@@ -1,0 +1,69 @@
+#include "meshes.hpp"
+
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+#include <Eigen/Dense>
+
+namespace tendril::loop_shell {
+
+Mesh icosphere(double radius, int level, const std::array<double, 3>& center) {
+  if (level < 0 || level > 8) throw std::invalid_argument("icosphere level must be in 0..8");
+  const double phi = (1.0 + std::sqrt(5.0)) / 2.0;
+  std::vector<Eigen::Vector3d> X;
+  for (int s1 : {-1, 1})
+    for (int s2 : {-1, 1}) {
+      X.emplace_back(0, s1, s2 * phi);
+      X.emplace_back(s1, s2 * phi, 0);
+      X.emplace_back(s2 * phi, 0, s1);
+    }
+  for (auto& x : X) x.normalize();
+  // Faces: the triples of mutually adjacent vertices (edge length 2/|(0,1,phi)|), oriented
+  // outward.
+  std::vector<std::array<int, 3>> T;
+  auto adjacent = [&](int a, int b) {
+    double mind = 1e9;
+    for (int i = 0; i < 12; ++i)
+      for (int j = i + 1; j < 12; ++j) mind = std::min(mind, (X[i] - X[j]).norm());
+    return std::abs((X[a] - X[b]).norm() - mind) < 1e-9;
+  };
+  for (int a = 0; a < 12; ++a)
+    for (int b = a + 1; b < 12; ++b)
+      for (int c = b + 1; c < 12; ++c)
+        if (adjacent(a, b) && adjacent(b, c) && adjacent(a, c)) {
+          const Eigen::Vector3d nrm = (X[b] - X[a]).cross(X[c] - X[a]);
+          if (nrm.dot(X[a] + X[b] + X[c]) > 0) T.push_back({a, b, c});
+          else T.push_back({a, c, b});
+        }
+  for (int l = 0; l < level; ++l) {
+    std::map<std::pair<int, int>, int> mid;
+    auto midpoint = [&](int a, int b) {
+      const auto key = std::make_pair(std::min(a, b), std::max(a, b));
+      auto it = mid.find(key);
+      if (it != mid.end()) return it->second;
+      X.push_back((X[a] + X[b]).normalized());
+      return mid[key] = int(X.size()) - 1;
+    };
+    std::vector<std::array<int, 3>> next;
+    next.reserve(4 * T.size());
+    for (const auto& t : T) {
+      const int ab = midpoint(t[0], t[1]), bc = midpoint(t[1], t[2]), ca = midpoint(t[2], t[0]);
+      next.push_back({t[0], ab, ca});
+      next.push_back({t[1], bc, ab});
+      next.push_back({t[2], ca, bc});
+      next.push_back({ab, bc, ca});
+    }
+    T.swap(next);
+  }
+  Mesh m;
+  m.nodes_per_cell = 3;
+  m.closed = true;
+  for (const auto& x : X)
+    m.nodes.push_back({center[0] + radius * x.x(), center[1] + radius * x.y(), center[2] + radius * x.z()});
+  for (const auto& t : T) m.cells.insert(m.cells.end(), t.begin(), t.end());
+  m.description = "icosphere R=" + std::to_string(radius) + " level=" + std::to_string(level);
+  return m;
+}
+
+}  // namespace tendril::loop_shell

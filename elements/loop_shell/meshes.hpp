@@ -1,0 +1,15 @@
+#pragma once
+// Triangle meshes for shells: the icosphere (icosahedron refined `level` times, nodes pushed
+// to the sphere: 20*4^level triangles, 10*4^level + 2 nodes; the 12 icosahedron vertices
+// keep valence 5, all others have valence 6). Triangles are counter-clockwise seen from
+// outside (outward normals).
+#include <array>
+#include <string>
+
+#include <tendril/mesh.hpp>
+
+namespace tendril::loop_shell {
+
+Mesh icosphere(double radius, int level, const std::array<double, 3>& center = {0, 0, 0});
+
+}  // namespace tendril::loop_shell
