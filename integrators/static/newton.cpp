@@ -1,0 +1,152 @@
+#include "newton.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <tendril/error.hpp>
+
+#include "vector_ops.hpp"
+
+namespace tendril::statics {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Force scale of the residual test: the applied loads or the internal forces including the
+// reactions, whichever is larger (a purely displacement-driven problem has f_ext = 0).
+double force_scale(const System& sys) {
+  return std::max(norm(sys.external_force()), norm(sys.internal_force_all_dofs()));
+}
+
+}  // namespace
+
+bool Newton::residual_small(double* residual_norm) const {
+  const double r = norm(sys_.residual());
+  if (residual_norm) *residual_norm = r;
+  if (!std::isfinite(r)) return false;
+  return opt_.tolerance <= 0.0 || r <= opt_.tolerance * force_scale(sys_);
+}
+
+bool Newton::factorize(int& negative_pivots, std::string& why) {
+  FactorResult f = sys_.factorize(sys_.tangent());
+  ++run_.stats().factorizations;
+  if (!f.ok && sys_.solver().kind() == Factorization::Cholesky) {
+    // Past a limit point (or at an unstressed, singular start) the tangent is indefinite:
+    // continue with LDLᵀ, which also reports the inertia the arc-length predictor can use.
+    run_.log("static: tangent not positive definite (column " + std::to_string(f.failed_column) +
+             "); switching the solver to LDL^T");
+    sys_.solver().set_kind(Factorization::LDLT);
+    f = sys_.factorize(sys_.tangent());
+    ++run_.stats().factorizations;
+  }
+  negative_pivots = f.negative_pivots;
+  if (!f.ok) why = "factorization failed: " + f.message;
+  return f.ok;
+}
+
+std::vector<double> Newton::load_direction() {
+  sys_.evaluate(true);
+  int neg = 0;
+  std::string why;
+  if (!factorize(neg, why)) return {};
+  std::vector<double> x;
+  sys_.solve(sys_.external_force_rate(), x);
+  return x;
+}
+
+double Newton::trial(const StepProgress& step, const std::vector<double>& dq, double dt, double alpha) {
+  sys_.set_time(step.t0 + step.dt + alpha * dt);
+  sys_.apply_increment(dq, alpha);
+  try {
+    sys_.evaluate(true);
+  } catch (const Error&) {
+    return kInf;  // e.g. a non-finite internal force: treated as a rejected trial
+  }
+  const double r = norm(sys_.residual());
+  return std::isfinite(r) ? r : kInf;
+}
+
+NewtonResult Newton::solve(PathMethod& method, StepProgress& step) {
+  NewtonResult res;
+  const int n = sys_.num_equations();
+  step.dt = 0.0;
+  step.dq.assign(n, 0.0);
+  method.begin(step);
+  sys_.set_time(step.t0 + step.dt);
+  try {
+    sys_.evaluate(true);
+  } catch (const Error& e) {
+    res.failure = e.what();
+    return res;
+  }
+  std::vector<double> dq_R, dq_r, dq;
+  double last_correction = kInf;
+  for (int k = 0;; ++k) {
+    // --- convergence test at the current iterate ---
+    const bool residual_ok = residual_small(&res.residual_norm);
+    if (!std::isfinite(res.residual_norm)) {
+      res.failure = "residual is not finite";
+      return res;
+    }
+    const bool increment_ok =
+        opt_.increment_tolerance <= 0.0 ||
+        (k > 0 && last_correction <= opt_.increment_tolerance * std::max(norm(step.dq), 1e-300));
+    if (residual_ok && increment_ok && method.constraint_met(step)) {
+      res.converged = true;
+      return res;
+    }
+    if (k == opt_.max_iterations) {
+      res.failure = "no convergence in " + std::to_string(k) + " iterations (residual " +
+                    std::to_string(res.residual_norm) + ")";
+      return res;
+    }
+    res.iterations = k + 1;
+    ++run_.stats().newton_iterations;
+
+    // --- linearization: K δq = R + δt r ---
+    int negative_pivots = 0;
+    if (n > 0 && !factorize(negative_pivots, res.failure)) return res;
+    const std::vector<double> R = sys_.residual();
+    if (n > 0) sys_.solve(R, dq_R); else dq_R.clear();
+    dq_r.clear();
+    if (method.needs_load_direction() && n > 0) sys_.solve(sys_.external_force_rate(), dq_r);
+    double dt = 0.0;
+    if (!method.load_correction(step, Linearization{k, dq_R, dq_r, negative_pivots}, dt)) {
+      res.failure = std::string(method.name()) + " constraint has no solution";
+      return res;
+    }
+    dq = dq_R;
+    if (!dq_r.empty()) axpy(dt, dq_r, dq);
+
+    // --- update, with backtracking on |R| (Armijo test; halving) ---
+    const bool search = opt_.line_search && method.line_search_allowed(k);
+    const State base = search ? sys_.save() : State{};
+    const double r0 = res.residual_norm;
+    double alpha = 1.0, r = trial(step, dq, dt, alpha);
+    if (search) {
+      double best_alpha = alpha, best_r = r;
+      for (int ls = 0; ls < 10 && !(r <= (1.0 - 1e-4 * alpha) * r0); ++ls) {
+        alpha *= 0.5;
+        sys_.restore(base);
+        r = trial(step, dq, dt, alpha);
+        if (r < best_r) best_r = r, best_alpha = alpha;
+      }
+      if (!(r <= (1.0 - 1e-4 * alpha) * r0) && best_alpha != alpha) {
+        // No trial passed the test: take the best one tried.
+        alpha = best_alpha;
+        sys_.restore(base);
+        r = trial(step, dq, dt, alpha);
+      }
+    }
+    if (!std::isfinite(r)) {
+      res.failure = "the Newton update gives a non-finite residual";
+      return res;
+    }
+    axpy(alpha, dq, step.dq);
+    step.dt += alpha * dt;
+    last_correction = alpha * norm(dq);
+  }
+}
+
+}  // namespace tendril::statics

@@ -1,0 +1,193 @@
+#include "static_integrator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <optional>
+#include <sstream>
+
+#include <tendril/error.hpp>
+
+#include "control_dof.hpp"
+#include "newton.hpp"
+#include "path_methods.hpp"
+#include "vector_ops.hpp"
+
+namespace tendril::statics {
+namespace {
+
+std::string num(double v) {
+  std::ostringstream os;
+  os.precision(6);
+  os << v;
+  return os.str();
+}
+
+// Step sizes of one run in the method's measure (Δt, Δu or Δs): the current size, its
+// bounds, growth after easy steps and halving after failed ones.
+struct StepSize {
+  double h = 0.0, nominal = 0.0, min = 0.0, max = 0.0;
+  bool adaptive = true;
+  int desired_iterations = 5;
+
+  void after_success(int iterations) {
+    const double sign = h < 0 ? -1.0 : 1.0;
+    double a = std::abs(h);
+    if (adaptive) {
+      // Crisfield's rule: scale with sqrt(desired / actual iterations), within [1/2, 2].
+      const double f = std::sqrt(double(desired_iterations) / std::max(iterations, 1));
+      a = std::min(a * std::clamp(f, 0.5, 2.0), max);
+    } else {
+      a = std::min(2.0 * a, std::abs(nominal));  // recover the fixed size after a cut
+    }
+    h = sign * a;
+  }
+};
+
+}  // namespace
+
+void StaticIntegrator::run(Run& run) {
+  System& sys = run.system();
+  Model& model = sys.model();
+  RunStats& stats = run.stats();
+  Newton newton(run, {s_.max_iterations, s_.tolerance, s_.increment_tolerance, s_.line_search});
+
+  std::optional<ControlDof> control;
+  if (s_.control.given()) control = resolve_control(s_.control, model);
+
+  // --- the initial state: equilibrium at t0 (loads F·f(t0) may be nonzero) ---
+  const double t0 = model.state().t;
+  sys.set_time(t0);
+  LoadControl load;
+  {
+    const State s0 = sys.save();
+    sys.prepare_step();
+    StepProgress initial{t0, 0.0, 0.0, {}};
+    const NewtonResult r = newton.solve(load, initial);
+    if (!r.converged) {
+      sys.restore(s0);
+      sys.rollback_step();
+      stats.stop_reason = "no equilibrium at the initial time";
+      throw Error("static: no equilibrium at the initial time t = " + num(t0) + ": " + r.failure);
+    }
+    sys.commit_step();
+  }
+
+  // --- the method and its first increment ---
+  std::unique_ptr<PathMethod> method;
+  StepSize size;
+  size.adaptive = s_.adaptive;
+  size.desired_iterations = s_.desired_iterations;
+  const double span = s_.t_end > t0 ? s_.t_end - t0 : 1.0;
+  switch (s_.method) {
+    case Method::Load:
+      method = std::make_unique<LoadControl>();
+      size.h = s_.increment ? *s_.increment : span / s_.steps;
+      break;
+    case Method::Displacement:
+      method = std::make_unique<DisplacementControl>(*control);
+      size.h = s_.increment ? *s_.increment
+                            : (*s_.stop_displacement - control->displacement(model)) / s_.steps;
+      if (size.h == 0.0) throw Error("static: the control DOF is already at stop.displacement");
+      break;
+    case Method::ArcLength: {
+      // ψ weighs the load factor like a displacement; by default the initial tangent
+      // displacement per unit t, so both parts of the first arc are comparable.
+      const std::vector<double> v = newton.load_direction();
+      const double v_norm = norm(v);
+      if (v.empty() || !(v_norm > 0.0))
+        throw Error("static: arc_length needs loads that depend on t (d f_ext/dt is zero or the "
+                    "initial tangent is singular)");
+      const double psi = !s_.arc_spherical ? 0.0 : s_.arc_load_scale ? *s_.arc_load_scale : v_norm;
+      method = std::make_unique<ArcLength>(psi, s_.predictor);
+      size.h = s_.arc_initial ? *s_.arc_initial : (span / s_.steps) * std::sqrt(v_norm * v_norm + psi * psi);
+      run.log("static: arc length " + num(size.h) + ", load scale psi " + num(psi));
+      break;
+    }
+  }
+  size.nominal = size.h;
+  size.min = s_.min_increment ? *s_.min_increment : 1e-6 * std::abs(size.h);
+  size.max = s_.max_increment ? *s_.max_increment : 10.0 * std::abs(size.h);
+  if (!s_.adaptive) size.max = std::abs(size.h);
+
+  // --- stop conditions ---
+  const double t_eps = 1e-12 * std::max(1.0, std::abs(s_.t_end));
+  const double u0 = control ? control->displacement(model) : 0.0;
+  const double u_sign = s_.stop_displacement ? (*s_.stop_displacement >= u0 ? 1.0 : -1.0) : 0.0;
+  auto remaining_u = [&] { return u_sign * (*s_.stop_displacement - control->displacement(model)); };
+  auto t_reached = [&] { return model.state().t >= s_.t_end - t_eps; };
+  auto u_reached = [&] {
+    return s_.stop_displacement && remaining_u() <= 1e-12 * std::max(std::abs(*s_.stop_displacement), 1e-300);
+  };
+  int accepted = 0;
+  auto progress = [&] {
+    double p = double(accepted) / s_.max_steps;
+    p = std::max(p, (model.state().t - t0) / span);
+    if (s_.stop_displacement && *s_.stop_displacement != u0)
+      p = std::max(p, (control->displacement(model) - u0) / (*s_.stop_displacement - u0));
+    return std::clamp(p, 0.0, 1.0);
+  };
+
+  StepInfo info;
+  info.time = info.load_factor = model.state().t;
+  info.residual_norm = norm(sys.residual());
+  info.final = t_reached() || u_reached();
+  if (info.final) stats.stop_reason = t_reached() ? "t_end reached" : "stop.displacement reached";
+  run.step_accepted(info);
+
+  // --- the path ---
+  std::string last_failure;
+  while (!info.final) {
+    if (run.stop_requested()) {
+      stats.stop_reason = "stopped on request";
+      return;
+    }
+    // Do not step past the targets of the run.
+    double h = size.h;
+    if (s_.method == Method::Load) h = std::min(h, s_.t_end - model.state().t);
+    if (s_.method == Method::Displacement && s_.stop_displacement)
+      h = (h < 0 ? -1.0 : 1.0) * std::min(std::abs(h), remaining_u());
+
+    const State before = sys.save();
+    sys.prepare_step();
+    StepProgress step{model.state().t, h, 0.0, {}};
+    const NewtonResult r = newton.solve(*method, step);
+    if (!r.converged) {
+      sys.restore(before);
+      sys.rollback_step();
+      ++stats.rejected_steps;
+      last_failure = r.failure;
+      size.h *= 0.5;
+      run.log("static: step " + std::to_string(accepted + 1) + " (" + method->name() + ", increment " +
+              num(h) + ") rejected: " + r.failure + "; retrying with " + num(size.h));
+      if (std::abs(size.h) < size.min) {
+        stats.stop_reason = "increment below min_increment";
+        throw Error("static (" + std::string(method->name()) + "): the increment fell below min_increment " +
+                    num(size.min) + " at t = " + num(model.state().t) + " after " + std::to_string(accepted) +
+                    " accepted steps; last failure: " + last_failure +
+                    (s_.method == Method::Load ? " (a load limit point? use method: displacement or arc_length)" : ""));
+      }
+      continue;
+    }
+    sys.commit_step();
+    method->accepted(step);
+    ++accepted;
+
+    info.step = accepted;
+    info.time = info.load_factor = model.state().t;
+    info.dt = step.dt;
+    info.newton_iterations = r.iterations;
+    info.residual_norm = r.residual_norm;
+    const char* stop = t_reached() ? "t_end reached"
+                       : u_reached() ? "stop.displacement reached"
+                       : accepted >= s_.max_steps ? "max_steps reached"
+                                                  : nullptr;
+    info.final = stop != nullptr;
+    if (stop) stats.stop_reason = stop;
+    run.step_accepted(info);
+    run.set_progress(info.final ? 1.0 : progress());
+    size.after_success(r.iterations);
+  }
+}
+
+}  // namespace tendril::statics

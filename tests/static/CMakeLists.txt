@@ -1,0 +1,3 @@
+# Static integrator tests: equilibrium paths with closed forms, run through the kernel.
+tendril_add_test(static_von_mises_test SOURCES von_mises_truss_test.cpp)
+add_dependencies(static_von_mises_test tendril_truss tendril_static)

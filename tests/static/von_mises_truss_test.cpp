@@ -1,0 +1,180 @@
+// The shallow two-bar (von Mises) truss under a vertical apex load: the classic snap-through
+// problem with a load limit point. The St. Venant–Kirchhoff bar gives its equilibrium path in
+// closed form, against which every converged point of every method is checked.
+//
+// Geometry: supports at (∓a, 0, 0), apex at (0, h, 0), bar length L = sqrt(a² + h²). With the
+// apex lowered by w (and, by symmetry, not moved sideways) each bar has length
+// l² = a² + (h - w)², Green–Lagrange strain E = (l² - L²)/(2L²) = (w² - 2hw)/(2L²), and
+// transmits n·d with n = EA·E/L along d = apex - support. Vertical equilibrium of the apex
+// under a downward load P:  P = -2 n (h - w), i.e.
+//     P(w) = EA/L³ · w (2h - w)(h - w).
+// dP/dw = EA/L³ (3w² - 6hw + 2h²) = 0 gives the limit points w = h(1 ∓ 1/√3) with loads
+// ±P_max, P_max = 2 EA h³ / (3√3 L³). The load P_max is reached again, on the inverted
+// branch, at w₃ = h(1 + 2/√3) (the third root of P(w) = P_max, found from the double root at
+// the first limit point: 2 w_lim + w₃ = 3h). A path that passes w₃ has snapped through.
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <cmath>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <tendril/error.hpp>
+#include <tendril/output.hpp>
+
+#include "recording_run.hpp"
+
+namespace {
+
+using tendril::testing::SceneFixture;
+
+constexpr double a = 1.0, h = 0.1;       // m
+constexpr double E_mod = 2.0e11, A = 1.0e-4;
+constexpr double EA = E_mod * A;
+constexpr double P0 = 1.0e4;             // N, reference load: P = P0 · t
+const double L = std::sqrt(a * a + h * h);
+const double c3 = EA / (L * L * L);
+
+double P_exact(double w) { return c3 * w * (2 * h - w) * (h - w); }
+const double w_limit = h * (1 - 1 / std::sqrt(3.0));
+const double w_limit2 = h * (1 + 1 / std::sqrt(3.0));
+const double w_snap = h * (1 + 2 / std::sqrt(3.0));
+const double P_max = 2 * EA * h * h * h / (3 * std::sqrt(3.0) * L * L * L);
+
+// The scene: apex = node 1, held in the plane of the truss (uz), free in ux and uy.
+std::string scene(const std::string& integrator) {
+  return R"(
+bodies:
+  - name: truss
+    element: truss
+    mesh: {generator: explicit, nodes: [[-1, 0, 0], [0, 0.1, 0], [1, 0, 0]], cells: [[0, 1], [1, 2]]}
+    material: {E: 2.0e11}
+    section: {A: 1.0e-4}
+    boundary:
+      - {nodes: [0, 2], fix: all}
+      - {nodes: [1], fix: [uz]}
+    loads:
+      - {nodes: [1], force: [0, -1.0e4, 0], scale: {type: linear, slope: 1}}
+integrator: )" + integrator + "\n";
+}
+
+struct PathPoint {
+  double w, ux, P;
+};
+
+// Runs the scene and returns the apex deflection and applied load of every accepted step.
+std::vector<PathPoint> trace(SceneFixture& f, std::unique_ptr<tendril::testing::RecordingRun>& run) {
+  auto points = std::make_shared<std::vector<PathPoint>>();
+  run = f.make_run([points](const tendril::Model& m, const tendril::StepInfo& info) {
+    const auto& x = m.state().x;
+    const auto& X = m.reference_positions();
+    points->push_back({-(x[4] - X[4]), x[3] - X[3], P0 * info.load_factor});
+  });
+  f.scene->integrator->run(*run);
+  return *points;
+}
+
+void expect_on_exact_path(const std::vector<PathPoint>& path) {
+  for (const auto& p : path) {
+    ASSERT_TRUE(std::isfinite(p.w) && std::isfinite(p.P));
+    EXPECT_LE(std::abs(p.P - P_exact(p.w)), 1e-6 * P_max) << "at w = " << p.w;
+    EXPECT_LE(std::abs(p.ux), 1e-9 * h) << "the symmetric truss moved sideways";
+  }
+}
+
+TEST(VonMisesTruss, ClosedFormLimitPointIsAStationaryPoint) {
+  // Guards the derivation above (not the code under test): P'(w_limit) = 0, P(w_snap) = P_max.
+  const double dw = 1e-6 * h;
+  EXPECT_NEAR((P_exact(w_limit + dw) - P_exact(w_limit - dw)) / (2 * dw), 0.0, 1e-6 * P_max / h);
+  EXPECT_NEAR(P_exact(w_limit), P_max, 1e-9 * P_max);
+  EXPECT_NEAR(P_exact(w_snap), P_max, 1e-9 * P_max);
+  EXPECT_NEAR(P_exact(w_limit2), -P_max, 1e-9 * P_max);
+}
+
+class ArcLength : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ArcLength, TracesSnapThroughOnTheExactPath) {
+  SceneFixture f(scene(std::string("{type: static, method: arc_length, steps: 60, tolerance: 1e-11, t_end: 5, "
+                                   "control: {node: 1, dof: uy}, stop: {displacement: -0.24}, ") +
+                       GetParam() + "}"));
+  std::unique_ptr<tendril::testing::RecordingRun> run;
+  const auto path = trace(f, run);
+  expect_on_exact_path(path);
+  if (std::getenv("TENDRIL_TEST_VERBOSE"))
+    for (std::size_t i = 0; i < path.size(); ++i)
+      std::printf("%zu w/h=%.6f P/Pmax=%.6f err=%.3g its=%d\n", i, path[i].w / h, path[i].P / P_max,
+                  (path[i].P - P_exact(path[i].w)) / P_max, run->steps[i].newton_iterations);
+  ASSERT_GE(path.size(), 15u);
+  // Passed the limit point, went down the unstable branch and beyond the snap-through point.
+  double w_max = 0;
+  bool on_unstable_branch = false, load_decreased = false;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    w_max = std::max(w_max, path[i].w);
+    if (path[i].w > w_limit && path[i].w < w_limit2) on_unstable_branch = true;
+    if (i > 0 && path[i].P < path[i - 1].P) load_decreased = true;
+    if (i > 0) EXPECT_GT(path[i].w, path[i - 1].w) << "the path turned back at step " << i;
+  }
+  EXPECT_TRUE(on_unstable_branch);
+  EXPECT_TRUE(load_decreased);
+  EXPECT_GT(w_max, w_snap);
+  EXPECT_EQ(run->stats().stop_reason, "stop.displacement reached");
+  // The limit load is not exceeded anywhere on the path (it is the path's maximum before w₃).
+  for (const auto& p : path)
+    if (p.w < w_snap) EXPECT_LE(p.P, P_max * (1 + 1e-6));
+}
+
+INSTANTIATE_TEST_SUITE_P(Predictors, ArcLength,
+                         ::testing::Values("arc_length: {type: spherical, predictor: previous_increment}",
+                                           "arc_length: {type: cylindrical, predictor: determinant}",
+                                           "arc_length: {type: spherical, predictor: determinant}, line_search: false"));
+
+TEST(VonMisesTruss, DisplacementControlHitsTheLimitLoad) {
+  // Fixed increments of a quarter of the limit deflection land one step exactly on the limit
+  // point, where the load must be the closed-form P_max.
+  const double dw = w_limit / 4;
+  SceneFixture f(scene("{type: static, method: displacement, adaptive: false, tolerance: 1e-11, t_end: 10, "
+                       "increment: " + tendril::format_double(-dw) +
+                       ", control: {node: 1, dof: uy}, stop: {displacement: -0.24}}"));
+  std::unique_ptr<tendril::testing::RecordingRun> run;
+  const auto path = trace(f, run);
+  expect_on_exact_path(path);
+  bool hit_limit = false;
+  for (const auto& p : path)
+    if (std::abs(p.w - w_limit) < 1e-9 * h) {
+      hit_limit = true;
+      EXPECT_NEAR(p.P, P_max, 1e-6 * P_max);
+    }
+  EXPECT_TRUE(hit_limit);
+  EXPECT_NEAR(path.back().w, 0.24, 1e-12);
+  EXPECT_GT(path.back().w, w_snap);
+  // Equal increments: every step moved the apex by dw (the last one is clipped to the target).
+  for (std::size_t i = 1; i + 1 < path.size(); ++i) EXPECT_NEAR(path[i].w - path[i - 1].w, dw, 1e-12);
+}
+
+TEST(VonMisesTruss, LoadControlStopsCleanlyAtTheLimitPoint) {
+  // P0 = 1e4 N exceeds P_max ≈ 7.58e3 N, so no equilibrium near the start exists for t > P_max/P0.
+  // Load control cuts the step back until the increment falls below min_increment and reports
+  // it; every accepted point is an exact equilibrium below the limit load.
+  SceneFixture f(scene("{type: static, method: load, steps: 10, tolerance: 1e-11}"));
+  std::unique_ptr<tendril::testing::RecordingRun> run;
+  std::vector<PathPoint> path;
+  auto points = std::make_shared<std::vector<PathPoint>>();
+  run = f.make_run([points](const tendril::Model& m, const tendril::StepInfo& info) {
+    points->push_back({-(m.state().x[4] - m.reference_positions()[4]), m.state().x[3] - m.reference_positions()[3],
+                       P0 * info.load_factor});
+  });
+  try {
+    f.scene->integrator->run(*run);
+    FAIL() << "load control passed the limit point";
+  } catch (const tendril::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("min_increment"), std::string::npos) << e.what();
+  }
+  expect_on_exact_path(*points);
+  ASSERT_FALSE(points->empty());
+  // It got close to the limit load before giving up, and never jumped past it.
+  EXPECT_GT(points->back().P, 0.99 * P_max);
+  for (const auto& p : *points) EXPECT_LT(p.w, w_limit);
+  EXPECT_GT(run->stats().rejected_steps, 0);
+}
+
+}  // namespace
