@@ -169,12 +169,55 @@ TEST(VonMisesTruss, LoadControlStopsCleanlyAtTheLimitPoint) {
   } catch (const tendril::Error& e) {
     EXPECT_NE(std::string(e.what()).find("min_increment"), std::string::npos) << e.what();
   }
+  if (std::getenv("TENDRIL_TEST_VERBOSE"))
+    for (const auto& line : run->log_lines) std::printf("%s\n", line.c_str());
   expect_on_exact_path(*points);
   ASSERT_FALSE(points->empty());
   // It got close to the limit load before giving up, and never jumped past it.
   EXPECT_GT(points->back().P, 0.99 * P_max);
   for (const auto& p : *points) EXPECT_LT(p.w, w_limit);
   EXPECT_GT(run->stats().rejected_steps, 0);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(VonMisesTruss, LoadControlWithoutLineSearchJumpsToTheInvertedBranch) {
+  // Without the line search, the full Newton step taken from near the limit point overshoots
+  // far beyond it; Newton then converges on the inverted branch (w > w₃), the only
+  // equilibrium for P > P_max. The jump is a genuine equilibrium, reached without NaN, but it
+  // skips the unstable branch: load control cannot trace snap-through.
+  SceneFixture f(scene("{type: static, method: load, steps: 10, tolerance: 1e-11, line_search: false}"));
+  auto points = std::make_shared<std::vector<PathPoint>>();
+  auto run = f.make_run([points](const tendril::Model& m, const tendril::StepInfo& info) {
+    points->push_back({-(m.state().x[4] - m.reference_positions()[4]), m.state().x[3] - m.reference_positions()[3],
+                       P0 * info.load_factor});
+  });
+  std::string error;
+  try {
+    f.scene->integrator->run(*run);
+  } catch (const tendril::Error& e) {
+    error = e.what();
+  }
+  if (std::getenv("TENDRIL_TEST_VERBOSE")) {
+    for (const auto& line : run->log_lines) std::printf("%s\n", line.c_str());
+    for (const auto& p : *points) std::printf("w/h=%.6f P/Pmax=%.6f\n", p.w / h, p.P / P_max);
+    std::printf("error: %s\n", error.c_str());
+  }
+  EXPECT_EQ(error, "");
+  expect_on_exact_path(*points);
+  ASSERT_GE(points->size(), 3u);
+  EXPECT_NEAR(points->back().P, P0, 1e-9 * P0);  // reached t_end = 1
+  EXPECT_GT(points->back().w, w_snap);
+  // Exactly one step jumped over the whole unstable region.
+  int jumps = 0;
+  for (std::size_t i = 1; i < points->size(); ++i) {
+    const double w0 = (*points)[i - 1].w, w1 = (*points)[i].w;
+    EXPECT_TRUE(w1 < w_limit || w1 > w_snap) << "a load-control point on the unstable branch";
+    if (w0 < w_limit && w1 > w_snap) ++jumps;
+  }
+  EXPECT_EQ(jumps, 1);
 }
 
 }  // namespace
