@@ -1,0 +1,6 @@
+# Observer plugins, tested without an integrator: a hand-built model, a fake Run, the
+# plugins loaded from the build tree through PluginLoader and Registry.
+tendril_add_test(test_analyses SOURCES
+  fixture.cpp mini_xml.cpp mini_json.cpp
+  test_energy.cpp test_vtk.cpp test_summary.cpp test_probe.cpp test_failure.cpp)
+add_dependencies(test_analyses tendril_energy tendril_vtk tendril_summary tendril_probe)
