@@ -357,7 +357,10 @@ std::string LinearSolver::backend_description() {
     std::string cfg = config();
     if (cfg.rfind("OpenBLAS", 0) != 0) cfg = "OpenBLAS " + cfg;
     s += cfg;
-    if (threads) s += " (" + std::to_string(threads()) + " threads)";
+    if (threads) {
+      const int t = threads();
+      s += " (" + std::to_string(t) + (t == 1 ? " thread)" : " threads)");
+    }
   } else {
     s += "reference/unknown BLAS";
   }
