@@ -58,6 +58,9 @@ void StaticIntegrator::run(Run& run) {
   // --- the initial state: equilibrium at t0 (loads F·f(t0) may be nonzero) ---
   const double t0 = model.state().t;
   sys.set_time(t0);
+  if (s_.method != Method::Load && !(norm(sys.external_force_rate()) > 0.0))
+    throw Error(std::string("static: method ") + (s_.method == Method::ArcLength ? "arc_length" : "displacement") +
+                " needs loads that depend on t (give the loads a scale such as {type: linear, slope: 1})");
   LoadControl load;
   {
     const State s0 = sys.save();
@@ -96,8 +99,7 @@ void StaticIntegrator::run(Run& run) {
       const std::vector<double> v = newton.load_direction();
       const double v_norm = norm(v);
       if (v.empty() || !(v_norm > 0.0))
-        throw Error("static: arc_length needs loads that depend on t (d f_ext/dt is zero or the "
-                    "initial tangent is singular)");
+        throw Error("static: arc_length cannot start: the initial tangent is singular or d f_ext/dt is zero");
       const double psi = !s_.arc_spherical ? 0.0 : s_.arc_load_scale ? *s_.arc_load_scale : v_norm;
       method = std::make_unique<ArcLength>(psi, s_.predictor);
       size.h = s_.arc_initial ? *s_.arc_initial : (span / s_.steps) * std::sqrt(v_norm * v_norm + psi * psi);
