@@ -20,9 +20,7 @@ Timers& output_timers(const Run& run) { return const_cast<Run&>(run).timers(); }
 
 EnergyObserver::EnergyObserver(const ObserverArgs& args)
     : path_(resolve(args.output_dir, args.params.string("file"))),
-      clock_(args.params.real("flush_interval")) {
-  make_directories(std::filesystem::path(path_).parent_path().string());
-}
+      clock_(args.params.real("flush_interval")) {}
 
 int EnergyObserver::column(const std::string& name) {
   for (std::size_t i = 0; i < columns_.size(); ++i)
@@ -79,7 +77,11 @@ void EnergyObserver::flush() {
   std::string header = "step,time,dt,load_factor,newton_iterations";
   for (const auto& c : columns_) header += "," + c;
   header += ",total\n";
-  clock_.write([&] { write_file_atomic(path_, header + body_); });
+  clock_.write([&] {
+    // Folders are made when writing, not when the scene is loaded (loading writes nothing).
+    make_directories(std::filesystem::path(path_).parent_path().string());
+    write_file_atomic(path_, header + body_);
+  });
 }
 
 }  // namespace tendril::analyses

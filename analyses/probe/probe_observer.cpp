@@ -53,9 +53,7 @@ std::vector<int> select_nodes(const Params& params, const Model& model) {
 ProbeObserver::ProbeObserver(const ObserverArgs& args)
     : path_(resolve(args.output_dir, args.params.string("file"))),
       clock_(args.params.real("flush_interval")),
-      nodes_(select_nodes(args.params, args.model)) {
-  make_directories(std::filesystem::path(path_).parent_path().string());
-}
+      nodes_(select_nodes(args.params, args.model)) {}
 
 void ProbeObserver::make_header(const Model& model) {
   header_ = "step,time,load_factor";
@@ -98,7 +96,11 @@ void ProbeObserver::end(const Run& run, bool) {
 }
 
 void ProbeObserver::flush() {
-  clock_.write([&] { write_file_atomic(path_, header_ + body_); });
+  clock_.write([&] {
+    // Folders are made when writing, not when the scene is loaded (loading writes nothing).
+    make_directories(std::filesystem::path(path_).parent_path().string());
+    write_file_atomic(path_, header_ + body_);
+  });
 }
 
 }  // namespace tendril::analyses

@@ -23,14 +23,13 @@ std::string key(const std::string& k) { return json_string(k) + ": "; }
 }  // namespace
 
 SummaryObserver::SummaryObserver(const ObserverArgs& args)
-    : path_(resolve(args.output_dir, args.params.string("file"))), start_(std::chrono::steady_clock::now()) {
-  make_directories(std::filesystem::path(path_).parent_path().string());
-}
+    : path_(resolve(args.output_dir, args.params.string("file"))), start_(std::chrono::steady_clock::now()) {}
 
 void SummaryObserver::begin(const Run& run) {
   ScopedTimer timer(output_timers(run), "output");
   start_ = std::chrono::steady_clock::now();
   started_ = true;
+  make_directories(std::filesystem::path(path_).parent_path().string());
   write_file_atomic(path_, render(run, Status::Running));
 }
 
@@ -52,6 +51,7 @@ void SummaryObserver::observe(const Run& run, const StepInfo& info) {
 void SummaryObserver::end(const Run& run, bool success) {
   ScopedTimer timer(output_timers(run), "output");
   if (!observed_) record_energy(run, run.stats().steps);
+  make_directories(std::filesystem::path(path_).parent_path().string());
   write_file_atomic(path_, render(run, success ? Status::Finished : Status::Failed));
 }
 

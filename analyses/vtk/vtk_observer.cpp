@@ -54,7 +54,6 @@ VtkObserver::VtkObserver(const ObserverArgs& args) {
       o.stem = bodies.size() == 1 ? file_safe(prefix) : file_safe(prefix + "_" + b.name);
     bodies_.push_back(std::move(o));
   }
-  make_directories(folder_);
 }
 
 VtuPiece VtkObserver::make_piece(const Model& model, int b, const std::vector<std::array<double, 3>>* reference_points) {
@@ -147,6 +146,7 @@ VtuPiece VtkObserver::make_piece(const Model& model, int b, const std::vector<st
 void VtkObserver::observe(const Run& run, const StepInfo& info) {
   ScopedTimer timer(output_timers(run), "output");
   const Model& model = run.system().model();
+  make_directories(folder_);  // here, not at scene load (loading writes nothing)
   for (int b = 0; b < int(bodies_.size()) && b < int(model.bodies().size()); ++b) {
     BodyOutput& o = bodies_[b];
     if (!o.reference_done) {  // the element's own points at the reference state, once

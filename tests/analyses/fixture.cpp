@@ -1,7 +1,6 @@
 #include "fixture.hpp"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -183,8 +182,8 @@ std::unique_ptr<Observer> Observers::make(const std::string& type, const Model& 
 
 std::string fresh_dir() {
   const auto* t = ::testing::UnitTest::GetInstance()->current_test_info();
-  std::string name = std::string("tendril_analyses_") + (t ? std::string(t->test_suite_name()) + "_" + t->name() : "x") +
-                     "_" + std::to_string(::getpid());
+  // One folder per test, emptied when the test starts again (so runs do not pile up).
+  std::string name = std::string("tendril_analyses_") + (t ? std::string(t->test_suite_name()) + "_" + t->name() : "x");
   for (char& c : name)
     if (c == '/') c = '_';
   auto dir = std::filesystem::temp_directory_path() / name;

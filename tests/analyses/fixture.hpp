@@ -103,7 +103,7 @@ class Observers {
   tendril::PluginLoader loader_;
 };
 
-// A fresh empty folder under the system temp folder, named after the running test.
+// An empty folder under the system temp folder, named after the running test.
 std::string fresh_dir();
 std::string read_file(const std::string& path);
 std::vector<std::string> list_dir(const std::string& path);
