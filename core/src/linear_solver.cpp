@@ -239,8 +239,13 @@ struct LinearSolver::Impl {
 
     configure();
     const int ok = cholmod_factorize(&a, factor, &common);
-    if (!ok || common.status < CHOLMOD_OK)
-      return fail(-1, std::string("CHOLMOD factorization failed: ") + status_text(common.status));
+    if (!ok || common.status < CHOLMOD_OK) {
+      // E.g. out of memory: CHOLMOD may have changed the factor's type, so the analysis is
+      // not trusted any more; the next call starts from scratch.
+      const int status = common.status;
+      drop_factor();
+      return fail(-1, std::string("CHOLMOD factorization failed: ") + status_text(status));
+    }
     if (common.status == CHOLMOD_NOT_POSDEF) {
       const int column = original_column(factor->minor);
       if (kind == Factorization::Cholesky)

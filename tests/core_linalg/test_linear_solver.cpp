@@ -169,6 +169,28 @@ TEST(LinearSolverCholesky, SingularSemidefiniteMatrixIsAFailure) {
   EXPECT_THROW(solver.solve(b.data(), x.data()), Error);
 }
 
+TEST(LinearSolverCholesky, PivotAtRoundoffLevelIsAFailure) {
+  // [[1, 1], [1, 1 + 2^-50]] is positive definite in exact arithmetic, but its second pivot
+  // (2^-50 ~ 1e-15, condition number ~ 4e15) carries no significant digits in double.
+  const double tiny = std::ldexp(1.0, -50);
+  const SparseMatrix A = from_entries(2, {{0, 0, 1.0}, {0, 1, 1.0}, {1, 1, 1.0 + tiny}}, 1);
+  for (Factorization kind : {Factorization::Cholesky, Factorization::LDLT}) {
+    LinearSolver solver(kind);
+    const FactorResult r = solver.factorize(A);
+    EXPECT_FALSE(r.ok);
+    EXPECT_TRUE(r.failed_column == 0 || r.failed_column == 1) << r.failed_column;
+  }
+  // The same matrix with a healthy second pivot (1e-6) is accepted and solved.
+  const SparseMatrix B = from_entries(2, {{0, 0, 1.0}, {0, 1, 1.0}, {1, 1, 1.0 + 1e-6}}, 1);
+  LinearSolver solver;
+  ASSERT_TRUE(solver.factorize(B).ok);
+  const std::vector<double> x_exact = {1.0, 2.0};
+  const std::vector<double> b = times(B, x_exact);
+  std::vector<double> x(2);
+  solver.solve(b.data(), x.data());
+  EXPECT_LT(relative_error(x, x_exact), 1e-9);  // condition number ~ 4e6
+}
+
 TEST(LinearSolverCholesky, NonFiniteEntryIsAFailure) {
   SparseMatrix A = spd_matrix(4, 3, 3, 9, 1);
   A.value[A.find(5, 5)] = std::numeric_limits<double>::quiet_NaN();
