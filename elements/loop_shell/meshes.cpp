@@ -19,6 +19,18 @@ Mesh icosphere(double radius, int level, const std::array<double, 3>& center) {
       X.emplace_back(s2 * phi, 0, s1);
     }
   for (auto& x : X) x.normalize();
+  // Orientation: vertex 0 at the north pole (+z), one of its neighbours in the xz-plane
+  // (x > 0). Then the planes through the z axis at azimuths k*36 degrees are mirror planes of
+  // the mesh, which scenes use to hold rigid motions without disturbing symmetric solutions.
+  {
+    const Eigen::Vector3d e3 = X[0];
+    int nb = -1;
+    double best = -2;
+    for (int i = 1; i < 12; ++i)
+      if (X[i].dot(e3) > best) { best = X[i].dot(e3); nb = i; }
+    const Eigen::Vector3d e1 = (X[nb] - X[nb].dot(e3) * e3).normalized(), e2 = e3.cross(e1);
+    for (auto& x : X) x = Eigen::Vector3d(x.dot(e1), x.dot(e2), x.dot(e3));
+  }
   // Faces: the triples of mutually adjacent vertices (edge length 2/|(0,1,phi)|), oriented
   // outward.
   std::vector<std::array<int, 3>> T;

@@ -46,6 +46,9 @@ class SubdivisionSurface {
   const std::vector<int>& control_nodes(int e) const { return nodes_[e]; }
   // True when the element's patch is one regular 12-point box-spline patch.
   bool regular(int e) const { return regular_[e]; }
+  // Regular elements: the 12 patch vertices (real or ghost) in the numbering of
+  // loop_basis.hpp, so that the box-spline basis applies directly.
+  const std::array<int, 12>& lattice_vertices(int e) const { return lattice_[e]; }
   // Shape functions of element e at parameters (v, w) of its triangle (a, b, c):
   // point = a + v (b - a) + w (c - a) in the parameter domain.
   // `min_subdivisions` forces that many subdivision levels even on regular patches (the

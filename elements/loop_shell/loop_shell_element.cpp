@@ -1,0 +1,373 @@
+#include "loop_shell_element.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include <omp.h>
+
+#include <tendril/error.hpp>
+
+#include "loop_basis.hpp"
+#include "quadrature.hpp"
+
+namespace tendril::loop_shell {
+namespace {
+
+constexpr int kRows = 6;  // N, N_1, N_2, N_11, N_22, N_12
+
+ControlNet control_net(const Mesh& m) {
+  ControlNet net;
+  net.num_real = m.num_nodes();
+  for (int c = 0; c < m.num_cells(); ++c)
+    net.triangles.push_back({m.cells[3 * c], m.cells[3 * c + 1], m.cells[3 * c + 2]});
+  return net;
+}
+
+// Triangles whose three vertices have closed fans carry energy; the others (the outermost
+// row of an open mesh) only supply control points. (Boundaries with ghost vertices are the
+// alternative for prescribed edge conditions.)
+std::vector<int> interior_triangles(const ControlNet& net) {
+  const int nv = net.num_vertices();
+  std::vector<int> out_count(nv, 0), in_count(nv, 0);
+  std::vector<std::vector<std::pair<int, int>>> edges(nv);
+  for (const auto& t : net.triangles)
+    for (int k = 0; k < 3; ++k) edges[t[k]].push_back({t[(k + 1) % 3], t[(k + 2) % 3]});
+  std::vector<bool> closed(nv, false);
+  for (int v = 0; v < nv; ++v) {
+    // Closed fan: every "next" vertex b of a triangle (v, a, b) is the "a" of another one.
+    bool ok = !edges[v].empty();
+    for (auto& [a, b] : edges[v]) {
+      bool found = false;
+      for (auto& [a2, b2] : edges[v]) found |= a2 == b;
+      ok &= found;
+    }
+    closed[v] = ok;
+  }
+  std::vector<int> el;
+  for (int t = 0; t < int(net.triangles.size()); ++t) {
+    const auto& tri = net.triangles[t];
+    if (closed[tri[0]] && closed[tri[1]] && closed[tri[2]]) el.push_back(t);
+  }
+  return el;
+}
+
+}  // namespace
+
+LoopShellElement::LoopShellElement(const ElementArgs& args, ShellProperties props)
+    : Element(args), props_(std::move(props)) {
+  const Mesh& m = mesh();
+  if (m.nodes_per_cell != 3)
+    throw Error("loop_shell body '" + args.body_name + "': cells must be triangles, the mesh has " +
+                std::to_string(m.nodes_per_cell) + " nodes per cell");
+  ControlNet net = control_net(m);
+  std::vector<int> elements = interior_triangles(net);
+  if (elements.empty())
+    throw Error("loop_shell body '" + args.body_name + "': no triangle has a complete one-ring");
+  surface_ = std::make_unique<SubdivisionSurface>(std::move(net), std::move(elements));
+
+  const auto rule = triangle_rule(props_.quadrature);
+  const int nq = int(rule.size());
+  for (auto& q : rule) weights_.push_back(q.weight);
+  // The regular table is the box-spline basis itself in lattice order.
+  for (int q = 0; q < nq; ++q) {
+    const RegularBasis b = regular_basis(rule[q].v, rule[q].w);
+    for (const auto* row : {&b.N, &b.N_1, &b.N_2, &b.N_11, &b.N_22, &b.N_12})
+      shared_table_.insert(shared_table_.end(), row->begin(), row->end());
+  }
+  const int ne = surface_->num_elements();
+  data_.resize(ne);
+  std::vector<int> nodes;
+  for (int e = 0; e < ne; ++e) {
+    bool shared = surface_->regular(e);
+    if (shared)
+      for (int v : surface_->lattice_vertices(e)) shared &= v < surface_->net().num_real;
+    data_[e].shared = shared;
+    if (shared) {
+      const auto& L = surface_->lattice_vertices(e);
+      nodes.assign(L.begin(), L.end());
+    } else {
+      nodes = surface_->control_nodes(e);
+      data_[e].shape = int(tables_.size());
+      for (int q = 0; q < nq; ++q) {
+        const PointShape s = surface_->shape(e, rule[q].v, rule[q].w);
+        for (const auto* row : {&s.N, &s.N_1, &s.N_2, &s.N_11, &s.N_22, &s.N_12})
+          tables_.insert(tables_.end(), row->begin(), row->end());
+      }
+    }
+    for (int& n : nodes) n += first_node();
+    couplings_.add(nodes.data(), int(nodes.size()));
+    max_nodes_ = std::max(max_nodes_, int(nodes.size()));
+  }
+
+  // Reference geometry from the mesh positions (the stress-free surface at s = 1).
+  std::vector<double> X(3 * m.num_nodes());
+  for (int i = 0; i < m.num_nodes(); ++i)
+    for (int k = 0; k < 3; ++k) X[3 * i + k] = m.nodes[i][k];
+  const double K = props_.youngs_modulus * props_.thickness / (1 - props_.poisson * props_.poisson);
+  reference_.resize(std::size_t(ne) * nq);
+  for (int e = 0; e < ne; ++e)
+    for (int q = 0; q < nq; ++q) {
+      // surface_point expects global node indices; shift the reference array accordingly.
+      const SurfacePoint P = surface_point(X.data() - 3 * first_node(), e, q);
+      ReferencePoint& r = reference_[std::size_t(e) * nq + q];
+      r.metric = {P.a1.dot(P.a1), P.a2.dot(P.a2), P.a1.dot(P.a2)};
+      const double J = P.a1.cross(P.a2).norm();
+      if (!(J > 0))
+        throw Error("loop_shell body '" + args.body_name + "': degenerate limit surface at triangle " +
+                    std::to_string(surface_->element_triangle(e)));
+      r.curvature = curvature(P);
+      r.C = voigt_elasticity(K, props_.poisson, r.metric);
+      r.weight = weights_[q] * J;
+    }
+
+  // Colouring: elements of one colour share no node, so they can be evaluated and
+  // scattered concurrently (greedy, lowest free colour).
+  std::vector<std::vector<int>> node_colours(m.num_nodes());
+  std::vector<int> colour_of(ne);
+  for (int e = 0; e < ne; ++e) {
+    std::vector<bool> used;
+    const int* g = couplings_.group(e);
+    for (int k = 0; k < couplings_.group_size(e); ++k)
+      for (int c : node_colours[g[k] - first_node()]) {
+        if (c >= int(used.size())) used.resize(c + 1, false);
+        used[c] = true;
+      }
+    int c = 0;
+    while (c < int(used.size()) && used[c]) ++c;
+    colour_of[e] = c;
+    if (c >= int(colours_.size())) colours_.resize(c + 1);
+    colours_[c].push_back(e);
+    for (int k = 0; k < couplings_.group_size(e); ++k) node_colours[g[k] - first_node()].push_back(c);
+  }
+}
+
+int LoopShellElement::num_irregular() const {
+  int n = 0;
+  for (int e = 0; e < surface_->num_elements(); ++e) n += !surface_->regular(e);
+  return n;
+}
+
+const double* LoopShellElement::table(int e, int q) const {
+  const int n = couplings_.group_size(e);
+  if (data_[e].shared) return shared_table_.data() + q * kRows * 12;
+  return tables_.data() + data_[e].shape + q * kRows * n;
+}
+
+SurfacePoint LoopShellElement::surface_point(const double* x, int e, int q) const {
+  const int n = couplings_.group_size(e);
+  const int* g = couplings_.group(e);
+  const double* T = table(e, q);
+  SurfacePoint p;
+  Vec3* out[kRows] = {&p.x, &p.a1, &p.a2, &p.a11, &p.a22, &p.a12};
+  for (auto* v : out) v->setZero();
+  for (int a = 0; a < n; ++a) {
+    const Vec3 xa(x[3 * g[a]], x[3 * g[a] + 1], x[3 * g[a] + 2]);
+    for (int r = 0; r < kRows; ++r) *out[r] += T[r * n + a] * xa;
+  }
+  return p;
+}
+
+ReferencePoint LoopShellElement::reference(int e, int q, double s) const {
+  // Isotropic reference scale s: abar -> s^2 abar, bbar -> s bbar, dA -> s^2 dA, and the
+  // elasticity tensor (two contravariant metrics squared) -> C / s^4.
+  ReferencePoint r = reference_[std::size_t(e) * weights_.size() + q];
+  if (s != 1.0) {
+    r.metric *= s * s;
+    r.curvature *= s;
+    r.C /= s * s * s * s;
+    r.weight *= s * s;
+  }
+  return r;
+}
+
+void LoopShellElement::evaluate(const StateView& state, LocalSink& sink) {
+  const EvalRequest want = sink.request();
+  const bool grad = want.force || want.tangent, hess = want.tangent;
+  const double s = props_.reference_scale ? props_.reference_scale->value(state.t) : 1.0;
+  const double p = props_.pressure ? props_.pressure->value(state.t) : 0.0;
+  const double bscale = props_.body_force_scale ? props_.body_force_scale->value(state.t) : 1.0;
+  const Vec3 b = bscale * Vec3(props_.body_force[0], props_.body_force[1], props_.body_force[2]);
+  const bool has_body = b.squaredNorm() > 0;
+  // The position block of z only matters with pressure or body force.
+  const int first_row = (p != 0.0 || has_body) ? 0 : 1;
+  const int nq = int(weights_.size());
+  double membrane = 0, bending = 0, pressure_energy = 0, body_energy = 0;
+
+#pragma omp parallel reduction(+ : membrane, bending, pressure_energy, body_energy)
+  {
+    const int M = 3 * max_nodes_;
+    std::vector<double> f(M), K(std::size_t(M) * M);
+    Eigen::Matrix<double, 18, Eigen::Dynamic> HB(18, M);
+    for (const auto& colour : colours_) {
+#pragma omp for schedule(static)
+      for (int ci = 0; ci < int(colour.size()); ++ci) {
+        const int e = colour[ci];
+        const int n = couplings_.group_size(e), m = 3 * n;
+        if (grad) std::fill(f.begin(), f.begin() + m, 0.0);
+        if (hess) std::fill(K.begin(), K.begin() + std::size_t(m) * m, 0.0);
+        for (int q = 0; q < nq; ++q) {
+          const SurfacePoint P = surface_point(state.x, e, q);
+          const ReferencePoint ref = reference(e, q, s);
+          PointEnergy pe;
+          add_kirchhoff_love(P, ref, props_.thickness, grad, hess, pe);
+          membrane += pe.membrane;
+          bending += pe.bending;
+          if (p != 0.0)
+            // The volume integral runs over the parameter domain: x . (a1 x a2) carries the area.
+            pressure_energy -= p * add_pressure(P, p, weights_[q], grad, hess, pe.gradient, pe.hessian);
+          if (has_body) {
+            body_energy -= ref.weight * b.dot(P.x);
+            pe.gradient.segment<3>(0) -= ref.weight * b;
+          }
+          if (!grad) continue;
+          // Chain rule to the control points: z_k = sum_a T[k][a] x_a.
+          const double* T = table(e, q);
+          for (int a = 0; a < n; ++a)
+            for (int r = first_row; r < kRows; ++r) {
+              const double c = T[r * n + a];
+              for (int i = 0; i < 3; ++i) f[3 * a + i] += c * pe.gradient(3 * r + i);
+            }
+          if (!hess) continue;
+          // HB = H (T kron I3), then K = (T kron I3)^T HB, using the Kronecker structure.
+          HB.leftCols(m).setZero();
+          for (int bn = 0; bn < n; ++bn)
+            for (int l = first_row; l < kRows; ++l) {
+              const double c = T[l * n + bn];
+              if (c == 0.0) continue;
+              HB.block(0, 3 * bn, 18, 3) += c * pe.hessian.block(0, 3 * l, 18, 3);
+            }
+          for (int a = 0; a < n; ++a)
+            for (int k = first_row; k < kRows; ++k) {
+              const double c = T[k * n + a];
+              if (c == 0.0) continue;
+              for (int i = 0; i < 3; ++i) {
+                double* row = K.data() + std::size_t(3 * a + i) * m;
+                const auto hrow = HB.row(3 * k + i);
+                for (int j = 0; j < m; ++j) row[j] += c * hrow(j);
+              }
+            }
+        }
+        if (grad) sink.add(e, want.force ? f.data() : nullptr, hess ? K.data() : nullptr);
+      }
+    }
+  }
+  if (want.energy) {
+    sink.add_energy(0, membrane);
+    sink.add_energy(1, bending);
+    sink.add_energy(2, pressure_energy);
+    sink.add_energy(3, body_energy);
+  }
+}
+
+void LoopShellElement::mass(const StateView& state, LocalSink& sink) {
+  // M_ab = \int rho h N_a N_b dA (consistent) or its row sums on the diagonal (lumped; the
+  // box-spline basis is non-negative, so the lumped masses are positive).
+  const double s = props_.reference_scale ? props_.reference_scale->value(state.t) : 1.0;
+  const double rh = props_.density * props_.thickness;
+  const int nq = int(weights_.size());
+  for (int e = 0; e < surface_->num_elements(); ++e) {
+    const int n = couplings_.group_size(e), m = 3 * n;
+    std::vector<double> M(std::size_t(m) * m, 0.0);
+    for (int q = 0; q < nq; ++q) {
+      const double w = rh * reference(e, q, s).weight;
+      const double* N = table(e, q);
+      for (int a = 0; a < n; ++a)
+        for (int c = 0; c < n; ++c) {
+          const double v = w * N[a] * N[c];
+          if (props_.consistent_mass)
+            for (int i = 0; i < 3; ++i) M[std::size_t(3 * a + i) * m + 3 * c + i] += v;
+          else
+            for (int i = 0; i < 3; ++i) M[std::size_t(3 * a + i) * m + 3 * a + i] += v;
+        }
+    }
+    sink.add(e, nullptr, M.data());
+  }
+}
+
+double LoopShellElement::enclosed_volume(const StateView& state) const {
+  double V = 0;
+  const int nq = int(weights_.size());
+  for (int e = 0; e < surface_->num_elements(); ++e)
+    for (int q = 0; q < nq; ++q) {
+      const SurfacePoint P = surface_point(state.x, e, q);
+      V += weights_[q] * P.x.dot(P.a1.cross(P.a2)) / 3.0;
+    }
+  return V;
+}
+
+OutputGeometry LoopShellElement::output(const StateView& state) const {
+  // The limit surface sampled at the element centroids' strains; points are the control
+  // mesh vertices pushed to their limit positions (Loop's limit mask for interior vertices).
+  const Mesh& m = mesh();
+  OutputGeometry out;
+  out.vtk_cell_type = 5;
+  out.nodes_per_cell = 3;
+  const ControlNet& net = surface_->net();
+  std::vector<std::vector<int>> ring(m.num_nodes());
+  std::vector<int> tri_count(m.num_nodes(), 0);
+  for (const auto& t : net.triangles)
+    for (int k = 0; k < 3; ++k) {
+      ++tri_count[t[k]];
+      for (int j = 1; j < 3; ++j) {
+        const int o = t[(k + j) % 3];
+        if (std::find(ring[t[k]].begin(), ring[t[k]].end(), o) == ring[t[k]].end()) ring[t[k]].push_back(o);
+      }
+    }
+  for (int i = 0; i < m.num_nodes(); ++i) {
+    const double* x0 = state.pos(first_node() + i);
+    std::array<double, 3> p{x0[0], x0[1], x0[2]};
+    const int nv = int(ring[i].size());
+    if (nv == tri_count[i] && nv >= 3) {  // interior vertex: limit position
+      const double c = 3.0 / 8.0 + 0.25 * std::cos(2 * M_PI / nv);
+      const double beta = (5.0 / 8.0 - c * c) / nv, chi = 1.0 / (3.0 / (8.0 * beta) + nv);
+      for (int k = 0; k < 3; ++k) p[k] *= 1 - nv * chi;
+      for (int o : ring[i]) {
+        const double* xo = state.pos(first_node() + o);
+        for (int k = 0; k < 3; ++k) p[k] += chi * xo[k];
+      }
+    }
+    out.points.push_back(p);
+  }
+  OutputField ms{"membrane_strain", 1, {}}, bs{"bending_strain", 1, {}};
+  OutputField me{"membrane_energy_density", 1, {}}, be{"bending_energy_density", 1, {}};
+  const double s = props_.reference_scale ? props_.reference_scale->value(state.t) : 1.0;
+  for (int e = 0; e < surface_->num_elements(); ++e) {
+    const auto& t = net.triangles[surface_->element_triangle(e)];
+    out.cells.insert(out.cells.end(), t.begin(), t.end());
+    // Strain measures at the element's first quadrature point: traces abar^ab alpha_ab and
+    // abar^ab beta_ab (area strain and change of twice the mean curvature), energy densities
+    // per reference area.
+    const SurfacePoint P = surface_point(state.x, e, 0);
+    const ReferencePoint ref = reference(e, 0, s);
+    const Strains st = strains(P, ref);
+    Eigen::Matrix2d A;
+    A << ref.metric(0), ref.metric(2), ref.metric(2), ref.metric(1);
+    const Eigen::Matrix2d Ai = A.inverse();
+    auto trace = [&](const Eigen::Vector3d& v) { return Ai(0, 0) * v(0) + Ai(1, 1) * v(1) + 2 * Ai(0, 1) * v(2); };
+    ms.values.push_back(trace(st.membrane));
+    bs.values.push_back(trace(st.bending));
+    PointEnergy pe;
+    ReferencePoint unit = ref;
+    unit.weight = 1.0;
+    add_kirchhoff_love(P, unit, props_.thickness, false, false, pe);
+    me.values.push_back(pe.membrane);
+    be.values.push_back(pe.bending);
+  }
+  out.cell_fields = {std::move(ms), std::move(bs), std::move(me), std::move(be)};
+  return out;
+}
+
+ContactPrimitives LoopShellElement::contact_primitives(const StateView&) const {
+  // Control-mesh triangles of the elements with the sheet thickness (the kernel's triangle
+  // primitive is defined on nodes; the limit surface lies within O(h_mesh^2) of it).
+  ContactPrimitives c;
+  const ControlNet& net = surface_->net();
+  for (int e = 0; e < surface_->num_elements(); ++e) {
+    const auto& t = net.triangles[surface_->element_triangle(e)];
+    c.triangles.push_back({first_node() + t[0], first_node() + t[1], first_node() + t[2], props_.thickness});
+  }
+  return c;
+}
+
+}  // namespace tendril::loop_shell

@@ -1,0 +1,120 @@
+// Registration of the "loop_shell" element and the "icosphere" mesh generator, with the
+// element's parameter schema and its conformance samples.
+#include <memory>
+
+#include <tendril/plugin.hpp>
+
+#include "loop_shell_element.hpp"
+#include "meshes.hpp"
+
+namespace tendril::loop_shell {
+namespace {
+
+Schema shell_schema() {
+  Schema s;
+  s.real("material.E", "Pa", "Young's modulus of the St. Venant-Kirchhoff sheet").required().positive();
+  s.real("material.nu", "-", "Poisson's ratio").defaults(0.3).at_least(0.0).less_than(0.5);
+  s.real("material.density", "kg/m^3", "mass density; mass per area is density * thickness")
+      .defaults(0.0)
+      .non_negative();
+  s.real("thickness", "m", "sheet thickness h (stretching modulus E h/(1-nu^2), bending E h^3/(12(1-nu^2)))")
+      .required()
+      .positive();
+  s.integer("quadrature", "Gauss points per triangle: 1, 3 or 6 (docs/loop-shell.md: convergence study)")
+      .defaults(std::int64_t{3})
+      .at_least(1)
+      .at_most(6);
+  s.string("mass", "mass matrix: lumped (row sums) or consistent").defaults(std::string("lumped")).one_of({"lumped", "consistent"});
+  s.time_function("pressure", "Pa",
+                  "follower pressure p(t) on the limit surface, potential -p V (positive inflates a "
+                  "closed outward-oriented surface)")
+      .defaults(make_constant(0.0));
+  s.add("body_force", ParamType::RealList, "N/m^2", "dead load per reference area")
+      .defaults(std::vector<double>{0, 0, 0})
+      .size(3);
+  s.time_function("body_force_scale", "-", "time factor of body_force").defaults(make_constant(1.0));
+  s.time_function("reference_scale", "-",
+                  "isotropic reference scale s(t): the stress-free surface is s(t) times the mesh "
+                  "(s < 1 shrinks, s > 1 grows)")
+      .defaults(make_constant(1.0));
+  return s;
+}
+
+std::unique_ptr<Element> make_shell(const ElementArgs& args) {
+  const Params& p = args.params;
+  ShellProperties props;
+  props.youngs_modulus = p.real("material.E");
+  props.poisson = p.real("material.nu");
+  props.density = p.real("material.density");
+  props.thickness = p.real("thickness");
+  props.quadrature = int(p.integer("quadrature"));
+  if (props.quadrature != 1 && props.quadrature != 3 && props.quadrature != 6)
+    throw InputError(p.where("quadrature"), "must be 1, 3 or 6");
+  props.consistent_mass = p.string("mass") == "consistent";
+  props.pressure = p.time_function("pressure");
+  props.reference_scale = p.time_function("reference_scale");
+  const auto& b = p.reals("body_force");
+  props.body_force = {b[0], b[1], b[2]};
+  props.body_force_scale = p.time_function("body_force_scale");
+  return std::make_unique<LoopShellElement>(args, std::move(props));
+}
+
+Schema icosphere_schema() {
+  Schema s;
+  s.real("radius", "m", "sphere radius (the nodes lie on it; the limit surface slightly inside)")
+      .defaults(1.0)
+      .positive();
+  s.integer("level", "refinements of the icosahedron: 20*4^level triangles (level 5: 20480)")
+      .defaults(std::int64_t{3})
+      .at_least(0)
+      .at_most(6);
+  s.add("center", ParamType::RealList, "m", "sphere centre").defaults(std::vector<double>{0, 0, 0}).size(3);
+  return s;
+}
+
+Mesh make_icosphere(const Params& p, const std::string&) {
+  const auto& c = p.reals("center");
+  return icosphere(p.real("radius"), int(p.integer("level")), {c[0], c[1], c[2]});
+}
+
+void register_types(Registry& r) {
+  r.add_element("loop_shell",
+                "Kirchhoff-Love thin sheet on a Loop subdivision surface (St. Venant-Kirchhoff), "
+                "3 DOFs per node; energy parts membrane, bending, pressure (-pV), body_force",
+                shell_schema(), make_shell);
+  r.add_mesh_generator("icosphere", "triangulated sphere: icosahedron refined `level` times",
+                       icosphere_schema(), make_icosphere);
+
+  // Level 1 icosphere: 42 nodes, 80 elements, 60 of them next to one of the 12 valence-5
+  // vertices, so both the box-spline and the subdivision path are checked.
+  r.add_sample("loop_shell", {"icosphere_level1", R"(
+bodies:
+  - name: sphere
+    element: loop_shell
+    mesh: {generator: icosphere, radius: 0.5, level: 1}
+    material: {E: 1.0e6, nu: 0.3}
+    thickness: 0.02
+    reference_scale: 0.9
+)", 2e-2});
+  // With follower pressure and a body force. The discrete volume integral is not exactly
+  // invariant under translations (quadrature of x . n over a closed surface), so the
+  // rigid-motion check is off for this sample; rotations leave it exactly invariant.
+  ConformanceSample pressurised{"icosphere_pressure_body_force", R"(
+bodies:
+  - name: balloon
+    element: loop_shell
+    mesh: {generator: icosphere, radius: 0.5, level: 1}
+    material: {E: 1.0e6, nu: 0.4}
+    thickness: 0.01
+    quadrature: 6
+    pressure: 2.0e3
+    body_force: [0, 0, -50]
+)", 2e-2};
+  pressurised.rigid_invariant = false;
+  r.add_sample("loop_shell", pressurised);
+}
+
+}  // namespace
+}  // namespace tendril::loop_shell
+
+TENDRIL_PLUGIN("loop_shell", tendril::loop_shell::register_types)

@@ -1,0 +1,8 @@
+# Loop shell: the geometry and energy kernels alone, and shell models through the kernel.
+tendril_add_test(loop_shell_math_test
+  SOURCES test_basis.cpp test_kirchhoff_love.cpp
+  LIBRARIES loop_shell_math)
+
+tendril_add_test(loop_shell_model_test
+  SOURCES test_sphere.cpp)
+add_dependencies(loop_shell_model_test tendril_loop_shell)
