@@ -51,8 +51,22 @@ std::vector<double> Newton::load_direction() {
   std::string why;
   if (!factorize(neg, why)) return {};
   std::vector<double> x;
-  sys_.solve(sys_.external_force_rate(), x);
+  sys_.solve(load_rate(), x);
   return x;
+}
+
+std::vector<double> Newton::load_rate() {
+  if (!opt_.rate_by_difference) return sys_.external_force_rate();
+  // Forward difference of R(q, t) = f_ext(t) - g(q, t) at fixed free DOFs. evaluate(false)
+  // leaves the assembled tangent alone, so the factorization in use stays consistent.
+  const double t = sys_.time(), delta = 1e-7 * std::max(1.0, std::abs(t));
+  const std::vector<double> R0 = sys_.residual();
+  sys_.set_time(t + delta);
+  sys_.evaluate(false);
+  std::vector<double> r = sys_.residual();
+  sys_.set_time(t);
+  for (std::size_t i = 0; i < r.size(); ++i) r[i] = (r[i] - R0[i]) / delta;
+  return r;
 }
 
 double Newton::trial(const StepProgress& step, const std::vector<double>& dq, double dt, double alpha) {
@@ -110,7 +124,14 @@ NewtonResult Newton::solve(PathMethod& method, StepProgress& step) {
     const std::vector<double> R = sys_.residual();
     if (n > 0) sys_.solve(R, dq_R); else dq_R.clear();
     dq_r.clear();
-    if (method.needs_load_direction() && n > 0) sys_.solve(sys_.external_force_rate(), dq_r);
+    if (method.needs_load_direction() && n > 0) {
+      try {
+        sys_.solve(load_rate(), dq_r);
+      } catch (const Error& e) {
+        res.failure = std::string("load rate: ") + e.what();
+        return res;
+      }
+    }
     double dt = 0.0;
     if (!method.load_correction(step, Linearization{k, dq_R, dq_r, negative_pivots}, dt)) {
       res.failure = std::string(method.name()) + " constraint has no solution";

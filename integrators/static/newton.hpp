@@ -16,6 +16,7 @@ struct NewtonOptions {
   double tolerance = 1e-8;            // relative residual (0: not tested)
   double increment_tolerance = 0.0;   // relative correction (0: not tested)
   bool line_search = true;
+  bool rate_by_difference = false;  // dR/dt by a finite difference in t (see settings.hpp)
 };
 
 struct NewtonResult {
@@ -37,6 +38,9 @@ class Newton {
   bool residual_small(double* residual_norm = nullptr) const;
   // K⁻¹ dR/dt at the current state (evaluates the tangent); empty if it cannot be formed.
   std::vector<double> load_direction();
+  // dR/dt at the current, evaluated state. The finite difference leaves the tangent and the
+  // time as they were, but the assembled force belongs to t + δ until the next evaluation.
+  std::vector<double> load_rate();
 
  private:
   // Factorizes the current tangent; false with a reason when even LDLᵀ breaks down.

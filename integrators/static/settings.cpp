@@ -70,6 +70,11 @@ Schema static_schema() {
                                    "direction of the last step) or determinant (sign of det K)")
       .one_of({"previous_increment", "determinant"})
       .defaults(std::string("previous_increment"));
+  s.string("load_rate", "dR/dt for displacement and arc-length control: loads (d f_ext/dt of the "
+                        "loads' time functions) or finite_difference (of the whole residual in t; "
+                        "needed when growth or prescribed displacements drive the path)")
+      .one_of({"loads", "finite_difference"})
+      .defaults(std::string("loads"));
   return s;
 }
 
@@ -112,6 +117,8 @@ StaticSettings read_settings(const Params& p) {
   s.arc_load_scale = optional_real(p, "arc_length.load_scale");
   s.predictor = p.string("arc_length.predictor") == "determinant" ? PredictorSign::Determinant
                                                                    : PredictorSign::PreviousIncrement;
+
+  s.rate_by_difference = p.string("load_rate") == "finite_difference";
 
   // Cross-checks the schema cannot express.
   if (s.tolerance == 0.0 && s.increment_tolerance == 0.0)

@@ -42,6 +42,9 @@ struct StaticSettings {
   bool arc_spherical = true;
   std::optional<double> arc_load_scale;  // ψ, m per unit t
   PredictorSign predictor = PredictorSign::PreviousIncrement;
+  // dR/dt from the loads' time functions (exact when only loads depend on t), or by a
+  // finite difference in t of the whole residual (also growth, prescribed motion).
+  bool rate_by_difference = false;
 };
 
 Schema static_schema();

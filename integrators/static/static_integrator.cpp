@@ -50,7 +50,8 @@ void StaticIntegrator::run(Run& run) {
   System& sys = run.system();
   Model& model = sys.model();
   RunStats& stats = run.stats();
-  Newton newton(run, {s_.max_iterations, s_.tolerance, s_.increment_tolerance, s_.line_search});
+  Newton newton(run, {s_.max_iterations, s_.tolerance, s_.increment_tolerance, s_.line_search,
+                      s_.rate_by_difference});
 
   std::optional<ControlDof> control;
   if (s_.control.given()) control = resolve_control(s_.control, model);
@@ -58,7 +59,7 @@ void StaticIntegrator::run(Run& run) {
   // --- the initial state: equilibrium at t0 (loads F·f(t0) may be nonzero) ---
   const double t0 = model.state().t;
   sys.set_time(t0);
-  if (s_.method != Method::Load && !(norm(sys.external_force_rate()) > 0.0))
+  if (s_.method != Method::Load && !s_.rate_by_difference && !(norm(sys.external_force_rate()) > 0.0))
     throw Error(std::string("static: method ") + (s_.method == Method::ArcLength ? "arc_length" : "displacement") +
                 " needs loads that depend on t (give the loads a scale such as {type: linear, slope: 1})");
   LoadControl load;
@@ -98,8 +99,10 @@ void StaticIntegrator::run(Run& run) {
       // displacement per unit t, so both parts of the first arc are comparable.
       const std::vector<double> v = newton.load_direction();
       const double v_norm = norm(v);
+      sys.evaluate(true);  // the rate's finite difference left the force at t + δ
       if (v.empty() || !(v_norm > 0.0))
-        throw Error("static: arc_length cannot start: the initial tangent is singular or d f_ext/dt is zero");
+        throw Error("static: arc_length cannot start: the initial tangent is singular or dR/dt is zero "
+                    "(nothing depends on t)");
       const double psi = !s_.arc_spherical ? 0.0 : s_.arc_load_scale ? *s_.arc_load_scale : v_norm;
       method = std::make_unique<ArcLength>(psi, s_.predictor);
       size.h = s_.arc_initial ? *s_.arc_initial : (span / s_.steps) * std::sqrt(v_norm * v_norm + psi * psi);

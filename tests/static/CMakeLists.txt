@@ -7,3 +7,6 @@ add_dependencies(static_settings_test tendril_truss tendril_static)
 
 tendril_add_test(static_shallow_dome_test SOURCES shallow_dome_test.cpp)
 add_dependencies(static_shallow_dome_test tendril_truss tendril_static)
+
+tendril_add_test(static_growth_path_test SOURCES growth_path_test.cpp)
+add_dependencies(static_growth_path_test tendril_truss tendril_static)
