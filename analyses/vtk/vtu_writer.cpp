@@ -1,7 +1,6 @@
 #include "vtu_writer.hpp"
 
 #include <bit>
-#include <cstring>
 
 #include <tendril/output.hpp>
 
@@ -28,10 +27,10 @@ void append_ascii(std::string& out, const std::vector<T>& v, int per_line) {
 template <class T>
 void append_binary(std::string& out, const std::vector<T>& v) {
   const std::uint64_t bytes = v.size() * sizeof(T);
-  std::string raw(sizeof bytes + bytes, '\0');
-  std::memcpy(raw.data(), &bytes, sizeof bytes);
-  if (bytes) std::memcpy(raw.data() + sizeof bytes, v.data(), bytes);
-  base64_append(out, reinterpret_cast<const unsigned char*>(raw.data()), raw.size());
+  Base64Encoder enc(out);
+  enc.add(&bytes, sizeof bytes);
+  enc.add(v.data(), bytes);
+  enc.finish();
 }
 
 template <class T>
