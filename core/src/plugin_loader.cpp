@@ -2,7 +2,9 @@
 
 #include <dlfcn.h>
 
+#include <algorithm>
 #include <cstdlib>
+#include <optional>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -130,7 +132,23 @@ void PluginLoader::require(Kind kind, const std::string& name, const SourceLocat
 }
 
 void PluginLoader::load_all() {
-  for (const auto& [lib, types] : manifest_) load_library(lib);
+  for (Kind k : {Kind::Element, Kind::Interaction, Kind::Integrator, Kind::Observer, Kind::MeshGenerator}) load_all(k);
+}
+
+void PluginLoader::load_all(Kind kind) {
+  // Try every library, then report all failures together.
+  std::string errors;
+  for (const auto& [lib, types] : manifest_)
+    for (const auto& t : types)
+      if (t.first == int(kind)) {
+        try {
+          load_library(lib);
+        } catch (const PluginError& e) {
+          errors += (errors.empty() ? "" : "\n") + std::string(e.what());
+        }
+        break;
+      }
+  if (!errors.empty()) throw PluginError(errors);
 }
 
 void PluginLoader::load_library(const std::string& path) {

@@ -26,6 +26,8 @@ class PluginLoader {
   // provides it, PluginError if the library cannot be loaded or fails its checks.
   void require(Kind kind, const std::string& name, const SourceLocation& where);
   void load_all();
+  // Loads every library that provides at least one type of `kind` (the conformance suite).
+  void load_all(Kind kind);
   // dlopen(RTLD_NOW), ABI/fingerprint check, registration, manifest cross-check.
   void load_library(const std::string& path);
   const std::vector<std::string>& loaded() const { return loaded_; }
