@@ -63,6 +63,7 @@ void StaticIntegrator::run(Run& run) {
     throw Error(std::string("static: method ") + (s_.method == Method::ArcLength ? "arc_length" : "displacement") +
                 " needs loads that depend on t (give the loads a scale such as {type: linear, slope: 1})");
   LoadControl load;
+  int initial_iterations = 0;
   {
     const State s0 = sys.save();
     sys.prepare_step();
@@ -75,6 +76,7 @@ void StaticIntegrator::run(Run& run) {
       throw Error("static: no equilibrium at the initial time t = " + num(t0) + ": " + r.failure);
     }
     sys.commit_step();
+    initial_iterations = r.iterations;
   }
 
   // --- the method and its first increment ---
@@ -136,6 +138,7 @@ void StaticIntegrator::run(Run& run) {
   StepInfo info;
   info.time = info.load_factor = model.state().t;
   info.residual_norm = norm(sys.residual());
+  info.newton_iterations = initial_iterations;
   info.final = t_reached() || u_reached();
   if (info.final) stats.stop_reason = t_reached() ? "t_end reached" : "stop.displacement reached";
   run.step_accepted(info);
@@ -162,7 +165,7 @@ void StaticIntegrator::run(Run& run) {
       sys.rollback_step();
       ++stats.rejected_steps;
       last_failure = r.failure;
-      size.h *= 0.5;
+      size.h = 0.5 * h;  // half of what was tried (h may have been clipped to a target)
       run.log("static: step " + std::to_string(accepted + 1) + " (" + method->name() + ", increment " +
               num(h) + ") rejected: " + r.failure + "; retrying with " + num(size.h));
       if (std::abs(size.h) < size.min) {
