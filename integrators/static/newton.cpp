@@ -141,7 +141,8 @@ NewtonResult Newton::solve(PathMethod& method, StepProgress& step) {
     if (!dq_r.empty()) axpy(dt, dq_r, dq);
 
     // --- update, with backtracking on |R| (Armijo test; halving) ---
-    const bool search = opt_.line_search && method.line_search_allowed(k);
+    // (Not when the residual is already small and only the constraint is left to meet.)
+    const bool search = opt_.line_search && method.line_search_allowed(k) && !residual_ok;
     const State base = search ? sys_.save() : State{};
     const double r0 = res.residual_norm;
     double alpha = 1.0, r = trial(step, dq, dt, alpha);
