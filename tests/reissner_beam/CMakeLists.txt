@@ -1,0 +1,6 @@
+# Unit and benchmark-problem tests of the reissner_beam element (fast; slow studies are in
+# bench/reissner_beam).
+tendril_add_test(test_reissner_beam
+  SOURCES beam_fixture.cpp corotational_test.cpp linear_statics_test.cpp large_deflection_test.cpp
+          buckling_test.cpp ring_growth_test.cpp element_io_test.cpp
+  LIBRARIES reissner_beam_impl Eigen3::Eigen)
