@@ -56,9 +56,9 @@ endif()
 # Installable SDK: kernel library, headers, the plugin CMake function, a CMake package.
 include(CMakePackageConfigHelpers)
 install(EXPORT TendrilTargets NAMESPACE tendril:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tendril)
-configure_package_config_file(cmake/TendrilConfig.cmake.in ${PROJECT_BINARY_DIR}/TendrilConfig.cmake
+configure_package_config_file(cmake/tendrilConfig.cmake.in ${PROJECT_BINARY_DIR}/tendrilConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tendril PATH_VARS TENDRIL_PLUGIN_SUBDIR)
-write_basic_package_version_file(${PROJECT_BINARY_DIR}/TendrilConfigVersion.cmake COMPATIBILITY SameMinorVersion)
-install(FILES ${PROJECT_BINARY_DIR}/TendrilConfig.cmake ${PROJECT_BINARY_DIR}/TendrilConfigVersion.cmake
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/tendrilConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/tendrilConfig.cmake ${PROJECT_BINARY_DIR}/tendrilConfigVersion.cmake
   cmake/TendrilPlugin.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tendril)
 install(DIRECTORY scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/tendril/scenes OPTIONAL)

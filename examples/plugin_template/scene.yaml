@@ -1,4 +1,5 @@
-# A hanging spring chain, solved statically with the out-of-tree linear_spring element.
+# A spring chain pulled along its axis (transverse DOFs held: a straight spring has no
+# transverse stiffness), solved statically with the out-of-tree linear_spring element.
 bodies:
   - name: chain
     element: linear_spring
@@ -6,7 +7,7 @@ bodies:
     mesh: {generator: line, start: [0, 0, 0], end: [1, 0, 0], elements: 4}
     boundary:
       - {nodes: [0], fix: all}
-      - {nodes: [4], fix: [uy, uz]}
+      - {all: true, fix: [uy, uz]}
     loads:
       - {nodes: [4], force: [50, 0, 0], scale: {type: linear, slope: 1}}
 integrator: {type: static, method: load, t_end: 1.0, steps: 4}

@@ -59,6 +59,8 @@ struct Case {
   std::string name;
 };
 
+void PrintTo(const Case& c, std::ostream* os) { *os << to_string(c.kind) << " " << c.name; }
+
 std::vector<Case> all_cases() {
   std::vector<Case> cases;
   for (Kind k : {Kind::Element, Kind::Interaction})
