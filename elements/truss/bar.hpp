@@ -29,13 +29,15 @@ struct BarResponse {
   Eigen::Matrix<double, 6, 6> tangent;   // d gradient / d[x_a; x_b]
 };
 
-// EA = E_mod · A (N), L = reference length (m). Fills gradient/tangent only when asked, because
-// energy-only evaluations (line searches, observers) should not pay for the 6×6 block.
+// EA = E_mod · A (N), L2 = squared reference length (m²). Passing the square, computed from
+// the reference positions exactly as l² is from the current ones, keeps an undeformed bar
+// exactly stress-free (sqrt then squaring would leave a strain of one rounding error).
+// Fills gradient/tangent only when asked: energy-only evaluations should not pay for them.
 inline BarResponse evaluate_bar(const Eigen::Vector3d& xa, const Eigen::Vector3d& xb, double EA,
-                                double L, bool want_gradient, bool want_tangent) {
+                                double L2, bool want_gradient, bool want_tangent) {
   BarResponse r;
   const Eigen::Vector3d d = xb - xa;
-  const double L2 = L * L;
+  const double L = std::sqrt(L2);
   const double l2 = d.squaredNorm();
   r.strain = (l2 - L2) / (2.0 * L2);
   r.energy = 0.5 * EA * L * r.strain * r.strain;

@@ -28,20 +28,20 @@ TrussElement::TrussElement(const ElementArgs& args, TrussProperties props)
   // Degenerate bars (zero length) cannot define a strain and are rejected here.
   for (int c = 0; c < m.num_cells(); ++c) {
     const int a = m.cells[2 * c], b = m.cells[2 * c + 1];
-    const double L = (Eigen::Vector3d(m.nodes[b][0], m.nodes[b][1], m.nodes[b][2]) -
-                      Eigen::Vector3d(m.nodes[a][0], m.nodes[a][1], m.nodes[a][2]))
-                         .norm();
-    if (!(L > 0.0))
+    const double L2 = (Eigen::Vector3d(m.nodes[b][0], m.nodes[b][1], m.nodes[b][2]) -
+                       Eigen::Vector3d(m.nodes[a][0], m.nodes[a][1], m.nodes[a][2]))
+                          .squaredNorm();
+    if (!(L2 > 0.0))
       throw Error("truss body '" + args.body_name + "': bar " + std::to_string(c) +
                   " has zero length");
-    mesh_length_.push_back(L);
+    mesh_length2_.push_back(L2);
     couplings_.add({first_node() + a, first_node() + b});
   }
 }
 
-double TrussElement::reference_length(int cell, double t) const {
+double TrussElement::reference_length_squared(int cell, double t) const {
   const double scale = props_.growth ? props_.growth->value(t) : 1.0;
-  return scale * mesh_length_[cell];
+  return scale * scale * mesh_length2_[cell];
 }
 
 void TrussElement::evaluate(const StateView& state, LocalSink& sink) {
@@ -52,7 +52,7 @@ void TrussElement::evaluate(const StateView& state, LocalSink& sink) {
     const int* nodes = couplings_.group(c);
     const BarResponse bar =
         evaluate_bar(node_position(state.x, nodes[0]), node_position(state.x, nodes[1]), EA,
-                     reference_length(c, state.t), want.force, want.tangent);
+                     reference_length_squared(c, state.t), want.force, want.tangent);
     energy += bar.energy;
     if (want.force || want.tangent) {
       // The kernel expects row-major blocks; the 6×6 tangent is symmetric, so Eigen's
@@ -68,7 +68,8 @@ void TrussElement::mass(const StateView& state, LocalSink& sink) {
   // Lumped mass: half of each bar's mass ρ A L on each of its nodes, the same in every
   // direction. A growing bar gains mass with its length.
   for (int c = 0; c < couplings_.size(); ++c) {
-    const double half = 0.5 * props_.density * props_.area * reference_length(c, state.t);
+    const double half =
+        0.5 * props_.density * props_.area * std::sqrt(reference_length_squared(c, state.t));
     Eigen::Matrix<double, 6, 6> M = half * Eigen::Matrix<double, 6, 6>::Identity();
     sink.add(c, nullptr, M.data());
   }
@@ -85,7 +86,7 @@ OutputGeometry TrussElement::output(const StateView& state) const {
     const int* nodes = couplings_.group(c);
     const BarResponse bar = evaluate_bar(node_position(state.x, nodes[0]),
                                          node_position(state.x, nodes[1]), EA,
-                                         reference_length(c, state.t), false, false);
+                                         reference_length_squared(c, state.t), false, false);
     strain.values.push_back(bar.strain);
     force.values.push_back(bar.axial_force);
   }

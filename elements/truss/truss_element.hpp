@@ -33,13 +33,13 @@ class TrussElement final : public Element {
   OutputGeometry output(const StateView& state) const override;
   ContactPrimitives contact_primitives(const StateView& state) const override;
 
-  // Stress-free length of bar `cell` at time t: growth(t) · (mesh length).
-  double reference_length(int cell, double t) const;
+  // Stress-free length of bar `cell` at time t, squared: (growth(t) · mesh length)².
+  double reference_length_squared(int cell, double t) const;
 
  private:
   TrussProperties props_;
-  CouplingList couplings_;          // one group {a, b} (global nodes) per bar
-  std::vector<double> mesh_length_; // bar lengths in the mesh, per cell
+  CouplingList couplings_;            // one group {a, b} (global nodes) per bar
+  std::vector<double> mesh_length2_;  // squared bar lengths in the mesh, per cell
 };
 
 }  // namespace tendril::truss

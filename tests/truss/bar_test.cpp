@@ -23,7 +23,7 @@ TEST(Bar, AxialForceMatchesClosedFormForStretch) {
   const Eigen::Vector3d xa(0.3, -0.2, 1.0), dir = Eigen::Vector3d(1, 2, -2).normalized();
   for (double stretch : {0.5, 0.9, 1.0, 1.001, 1.3, 2.0}) {
     const Eigen::Vector3d xb = xa + stretch * L * dir;
-    const auto bar = evaluate_bar(xa, xb, EA, L, true, false);
+    const auto bar = evaluate_bar(xa, xb, EA, L * L, true, false);
     const double N = svk_axial_force(EA, stretch);
     EXPECT_NEAR(bar.strain, (stretch * stretch - 1) / 2, 1e-14);
     EXPECT_NEAR(bar.axial_force, N, 1e-12 * EA);
@@ -38,7 +38,7 @@ TEST(Bar, AxialForceMatchesClosedFormForStretch) {
 TEST(Bar, GradientAndTangentMatchFiniteDifferences) {
   const double EA = 3.0e5, L = 0.8;
   const Eigen::Vector3d xa(0.1, 0.2, -0.1), xb(0.7, 0.5, 0.25);
-  const auto bar = evaluate_bar(xa, xb, EA, L, true, true);
+  const auto bar = evaluate_bar(xa, xb, EA, L * L, true, true);
   const double h = 1e-6;
   for (int i = 0; i < 6; ++i) {
     Vec6 q;
@@ -46,8 +46,8 @@ TEST(Bar, GradientAndTangentMatchFiniteDifferences) {
     Vec6 qp = q, qm = q;
     qp[i] += h;
     qm[i] -= h;
-    const auto bp = evaluate_bar(qp.head<3>(), qp.tail<3>(), EA, L, true, false);
-    const auto bm = evaluate_bar(qm.head<3>(), qm.tail<3>(), EA, L, true, false);
+    const auto bp = evaluate_bar(qp.head<3>(), qp.tail<3>(), EA, L * L, true, false);
+    const auto bm = evaluate_bar(qm.head<3>(), qm.tail<3>(), EA, L * L, true, false);
     // Central differences are exact to O(h²); scales: |g| ~ EA·E, |K| ~ EA/L.
     EXPECT_NEAR((bp.energy - bm.energy) / (2 * h), bar.gradient[i], 1e-6 * EA);
     const Vec6 column = (bp.gradient - bm.gradient) / (2 * h);
@@ -60,10 +60,19 @@ TEST(Bar, UnstressedBarHasOnlyAxialStiffness) {
   // At zero strain the geometric part vanishes: K_bb = (EA/L) e eᵀ (the linear bar).
   const double EA = 1.0, L = 2.0;
   const Eigen::Vector3d xa(0, 0, 0), xb(0, 0, 2.0);
-  const auto bar = evaluate_bar(xa, xb, EA, L, true, true);
+  const auto bar = evaluate_bar(xa, xb, EA, L * L, true, true);
   Eigen::Matrix3d expected = Eigen::Matrix3d::Zero();
   expected(2, 2) = EA / L;
   EXPECT_LT((bar.tangent.bottomRightCorner<3, 3>() - expected).norm(), 1e-15);
+  EXPECT_EQ(bar.gradient.norm(), 0.0);
+}
+
+TEST(Bar, UndeformedObliqueBarIsExactlyStressFree) {
+  // The reference length is passed squared, so no rounding error turns into a strain.
+  const Eigen::Vector3d xa(0.1, 0.7, -0.3), xb(-0.45, 0.123, 0.9);
+  const auto bar = evaluate_bar(xa, xb, 1e9, (xb - xa).squaredNorm(), true, false);
+  EXPECT_EQ(bar.strain, 0.0);
+  EXPECT_EQ(bar.energy, 0.0);
   EXPECT_EQ(bar.gradient.norm(), 0.0);
 }
 
