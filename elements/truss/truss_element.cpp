@@ -39,20 +39,24 @@ TrussElement::TrussElement(const ElementArgs& args, TrussProperties props)
   }
 }
 
-double TrussElement::reference_length_squared(int cell, double t) const {
+double TrussElement::growth_squared(double t) const {
   const double scale = props_.growth ? props_.growth->value(t) : 1.0;
-  return scale * scale * mesh_length2_[cell];
+  if (!(scale > 0.0))
+    throw Error("truss: the growth l(t) = " + std::to_string(scale) + " at t = " + std::to_string(t) +
+                " is not positive (a bar cannot have zero or negative reference length)");
+  return scale * scale;
 }
 
 void TrussElement::evaluate(const StateView& state, LocalSink& sink) {
   const EvalRequest& want = sink.request();
   const double EA = props_.youngs_modulus * props_.area;
+  const double g2 = growth_squared(state.t);
   double energy = 0.0;
   for (int c = 0; c < couplings_.size(); ++c) {
     const int* nodes = couplings_.group(c);
     const BarResponse bar =
         evaluate_bar(node_position(state.x, nodes[0]), node_position(state.x, nodes[1]), EA,
-                     reference_length_squared(c, state.t), want.force, want.tangent);
+                     g2 * mesh_length2_[c], want.force, want.tangent);
     energy += bar.energy;
     if (want.force || want.tangent) {
       // The kernel expects row-major blocks; the 6×6 tangent is symmetric, so Eigen's
@@ -67,9 +71,9 @@ void TrussElement::evaluate(const StateView& state, LocalSink& sink) {
 void TrussElement::mass(const StateView& state, LocalSink& sink) {
   // Lumped mass: half of each bar's mass ρ A L on each of its nodes, the same in every
   // direction. A growing bar gains mass with its length.
+  const double g = std::sqrt(growth_squared(state.t));
   for (int c = 0; c < couplings_.size(); ++c) {
-    const double half =
-        0.5 * props_.density * props_.area * std::sqrt(reference_length_squared(c, state.t));
+    const double half = 0.5 * props_.density * props_.area * g * std::sqrt(mesh_length2_[c]);
     Eigen::Matrix<double, 6, 6> M = half * Eigen::Matrix<double, 6, 6>::Identity();
     sink.add(c, nullptr, M.data());
   }
@@ -82,11 +86,12 @@ OutputGeometry TrussElement::output(const StateView& state) const {
   out.cells = mesh().cells;  // body-local node indices
   OutputField strain{"axial_strain", 1, {}}, force{"axial_force", 1, {}};
   const double EA = props_.youngs_modulus * props_.area;
+  const double g2 = growth_squared(state.t);
   for (int c = 0; c < couplings_.size(); ++c) {
     const int* nodes = couplings_.group(c);
     const BarResponse bar = evaluate_bar(node_position(state.x, nodes[0]),
                                          node_position(state.x, nodes[1]), EA,
-                                         reference_length_squared(c, state.t), false, false);
+                                         g2 * mesh_length2_[c], false, false);
     strain.values.push_back(bar.strain);
     force.values.push_back(bar.axial_force);
   }

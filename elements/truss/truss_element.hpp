@@ -33,8 +33,9 @@ class TrussElement final : public Element {
   OutputGeometry output(const StateView& state) const override;
   ContactPrimitives contact_primitives(const StateView& state) const override;
 
-  // Stress-free length of bar `cell` at time t, squared: (growth(t) · mesh length)².
-  double reference_length_squared(int cell, double t) const;
+  // l(t)², the square of the growth factor: bar c's stress-free length² at time t is
+  // l(t)² · mesh_length2_[c]. Throws Error if l(t) <= 0.
+  double growth_squared(double t) const;
 
  private:
   TrussProperties props_;
