@@ -6,6 +6,7 @@
 //   bench_solver --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 //
 // Grid size: TENDRIL_BENCH_GRID="nx ny nz" (default 24 24 29 nodes -> 50,112 unknowns).
+// TENDRIL_BENCH_LDLT=1 adds CHOLMOD's simplicial LDL^T (LinearSolver's LDLT mode).
 #include <benchmark/benchmark.h>
 #include <cholmod.h>
 
@@ -71,40 +72,53 @@ double relative_residual(const SparseMatrix& A, const std::vector<double>& x,
   return relative_difference(Ax, b);
 }
 
-// All solvers solve A x = b; each residual must be small and the solutions must agree.
+// CHOLMOD's simplicial LDL^T is as slow as Eigen's on this matrix (minutes per run on a
+// loaded 2-core machine), so it is measured only on request: TENDRIL_BENCH_LDLT=1.
+bool with_cholmod_ldlt() {
+  const char* e = std::getenv("TENDRIL_BENCH_LDLT");
+  return e && std::string(e) == "1";
+}
+
+// The solvers solve A x = b; each residual must be small and the solutions must agree.
 void verify_solvers_agree() {
   const SparseMatrix& A = matrix();
   const std::vector<double>& b = rhs();
-  std::vector<double> x_chol(b.size()), x_ldlt(b.size()), x_eigen(b.size());
+  std::vector<double> x_chol(b.size()), x_eigen(b.size());
 
   LinearSolver chol(Factorization::Cholesky);
   auto r = chol.factorize(A);
   if (!r.ok) die("CHOLMOD Cholesky failed: " + r.message);
   chol.solve(b.data(), x_chol.data());
 
-  LinearSolver ldlt(Factorization::LDLT);
-  r = ldlt.factorize(A);
-  if (!r.ok) die("CHOLMOD LDLT failed: " + r.message);
-  if (r.negative_pivots != 0) die("CHOLMOD LDLT found negative pivots in an SPD matrix");
-  ldlt.solve(b.data(), x_ldlt.data());
-
   EigenLdlt eigen(eigen_view(A));
   if (eigen.info() != Eigen::Success) die("Eigen SimplicialLDLT failed");
   Eigen::Map<Eigen::VectorXd>(x_eigen.data(), A.n) =
       eigen.solve(Eigen::Map<const Eigen::VectorXd>(b.data(), A.n));
 
+  const double tol = 1e-8;
   const double res_chol = relative_residual(A, x_chol, b);
-  const double res_ldlt = relative_residual(A, x_ldlt, b);
   const double res_eigen = relative_residual(A, x_eigen, b);
-  const double diff_ldlt = relative_difference(x_ldlt, x_chol);
   const double diff_eigen = relative_difference(x_eigen, x_chol);
   std::printf("verification (n = %d, nnz(upper A) = %d):\n"
-              "  relative residual: CHOLMOD LL^T %.2e, CHOLMOD LDL^T %.2e, Eigen LDL^T %.2e\n"
-              "  |x - x_cholmod|/|x_cholmod|: CHOLMOD LDL^T %.2e, Eigen LDL^T %.2e\n",
-              A.n, A.nnz(), res_chol, res_ldlt, res_eigen, diff_ldlt, diff_eigen);
-  const double tol = 1e-8;
-  if (!(res_chol < tol && res_ldlt < tol && res_eigen < tol && diff_ldlt < tol && diff_eigen < tol))
-    die("solutions disagree");
+              "  relative residual: CHOLMOD LL^T %.2e, Eigen LDL^T %.2e\n"
+              "  |x_eigen - x_cholmod| / |x_cholmod| = %.2e\n",
+              A.n, A.nnz(), res_chol, res_eigen, diff_eigen);
+  if (!(res_chol < tol && res_eigen < tol && diff_eigen < tol)) die("solutions disagree");
+
+  if (with_cholmod_ldlt()) {
+    std::vector<double> x_ldlt(b.size());
+    LinearSolver ldlt(Factorization::LDLT);
+    r = ldlt.factorize(A);
+    if (!r.ok) die("CHOLMOD LDLT failed: " + r.message);
+    if (r.negative_pivots != 0) die("CHOLMOD LDLT found negative pivots in an SPD matrix");
+    ldlt.solve(b.data(), x_ldlt.data());
+    const double res_ldlt = relative_residual(A, x_ldlt, b);
+    const double diff_ldlt = relative_difference(x_ldlt, x_chol);
+    std::printf("  CHOLMOD LDL^T: relative residual %.2e, |x - x_cholmod| / |x_cholmod| = %.2e\n",
+                res_ldlt, diff_ldlt);
+    if (!(res_ldlt < tol && diff_ldlt < tol)) die("CHOLMOD LDL^T solution disagrees");
+  }
+  std::fflush(stdout);
 }
 
 // CHOLMOD symbolic analysis alone, configured as LinearSolver's Cholesky mode (supernodal,
@@ -215,7 +229,6 @@ void BM_EigenSimplicialLdltSolve(benchmark::State& state) {
 BENCHMARK(BM_CholmodAnalyze)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CholmodSupernodalFactorize)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CholmodSolve)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_CholmodSimplicialLdltFactorize)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EigenSimplicialLdltFactorize)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EigenSimplicialLdltCompute)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EigenSimplicialLdltSolve)->Unit(benchmark::kMillisecond);
@@ -229,6 +242,9 @@ int main(int argc, char** argv) {
   benchmark::AddCustomContext("linear_solver_backend", LinearSolver::backend_description());
   benchmark::AddCustomContext("matrix", "elastic grid, n = " + std::to_string(A.n) +
                                             ", nnz(upper) = " + std::to_string(A.nnz()));
+  if (with_cholmod_ldlt())
+    benchmark::RegisterBenchmark("BM_CholmodSimplicialLdltFactorize", BM_CholmodSimplicialLdltFactorize)
+        ->Unit(benchmark::kMillisecond);
   verify_solvers_agree();
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
