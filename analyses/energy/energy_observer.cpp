@@ -3,6 +3,8 @@
 #include <filesystem>
 
 #include <tendril/output.hpp>
+
+#include "kinetic_energy.hpp"
 #include <tendril/timers.hpp>
 
 namespace tendril::analyses {
@@ -20,7 +22,8 @@ Timers& output_timers(const Run& run) { return const_cast<Run&>(run).timers(); }
 
 EnergyObserver::EnergyObserver(const ObserverArgs& args)
     : path_(resolve(args.output_dir, args.params.string("file"))),
-      clock_(args.params.real("flush_interval")) {}
+      clock_(args.params.real("flush_interval")),
+      kinetic_(args.params.boolean("kinetic")) {}
 
 int EnergyObserver::column(const std::string& name) {
   for (std::size_t i = 0; i < columns_.size(); ++i)
@@ -45,8 +48,36 @@ void EnergyObserver::observe(const Run& run, const StepInfo& info) {
     row.parts[c] += value;
   }
   row.total = system.energy();
+  if (kinetic_) add_kinetic(system.model(), row);
   rows_.push_back(std::move(row));
   if (clock_.due()) flush();
+}
+
+// Kinetic columns appear only once something moves: statics (v = 0) gets none.
+void EnergyObserver::add_kinetic(const Model& model, Row& row) {
+  const auto& v = model.state().v;
+  bool moving = false;
+  for (double x : v)
+    if (x != 0.0) { moving = true; break; }
+  if (!moving && kinetic_columns_ == 0) return;
+  const StateView view = model.view();
+  for (const Body& b : model.bodies()) {
+    if (!b.element->has_mass()) continue;
+    const double t = moving ? kinetic_energy(*b.element, view) : 0.0;
+    const std::string name = b.name + ".kinetic";
+    if (t == 0.0 && !has_column(name)) continue;
+    if (!has_column(name)) ++kinetic_columns_;
+    int c = column(name);
+    if (int(row.parts.size()) <= c) row.parts.resize(c + 1, 0.0);
+    row.parts[c] += t;
+    row.total += t;
+  }
+}
+
+bool EnergyObserver::has_column(const std::string& name) const {
+  for (const auto& c : columns_)
+    if (c == name) return true;
+  return false;
 }
 
 void EnergyObserver::end(const Run& run, bool) {

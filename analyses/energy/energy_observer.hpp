@@ -3,6 +3,8 @@
 //   step,time,dt,load_factor,newton_iterations,<body.part>...,total
 // Columns follow System::energy_parts(); a part that appears later (a contact pair's energy)
 // adds a column, and earlier rows read 0 there (the part did not exist, so it held no energy).
+// With `kinetic: true` (default), bodies with mass get a "<body>.kinetic" column once they
+// move (1/2 v^T M v), and total = potential parts + kinetic energy.
 #include <string>
 #include <vector>
 
@@ -29,6 +31,8 @@ class EnergyObserver : public Observer {
     double total = 0;
   };
   int column(const std::string& name);
+  bool has_column(const std::string& name) const;
+  void add_kinetic(const Model& model, Row& row);
   void render_pending();
   std::string render_row(const Row& row) const;
   void flush();
@@ -40,6 +44,8 @@ class EnergyObserver : public Observer {
   std::string body_;        // rendered rows [0, rendered_)
   std::size_t rendered_ = 0;
   bool columns_changed_ = false;
+  bool kinetic_ = true;
+  int kinetic_columns_ = 0;
 };
 
 }  // namespace tendril::analyses

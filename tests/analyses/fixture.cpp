@@ -60,6 +60,18 @@ void ChainElement::evaluate(const StateView& s, LocalSink& sink) {
   }
 }
 
+void ChainElement::mass(const StateView&, LocalSink& sink) {
+  const Mesh& m = mesh();
+  const int d = o_.dofs, mm = 2 * d;
+  std::vector<double> M(mm * mm, 0.0);
+  for (int i = 0; i < mm; ++i) M[i * mm + i] = (i % d < 3 ? o_.cell_mass : o_.cell_inertia) / 2;
+  for (int c = 0; c < m.num_cells(); ++c) sink.add(c, nullptr, M.data());
+  if (o_.height) {
+    std::vector<double> zero(d * d, 0.0);
+    for (int i = 0; i < m.num_nodes(); ++i) sink.add(m.num_cells() + i, nullptr, zero.data());
+  }
+}
+
 OutputGeometry ChainElement::output(const StateView& s) const {
   OutputGeometry g = Element::output(s);
   const Mesh& m = mesh();
@@ -95,6 +107,7 @@ Model make_model(bool nan_height) {
   bo.height = true;
   bo.w = kBarW;
   bo.nan_height_energy = nan_height;
+  bo.cell_mass = kBarM;
   model.add_body("bar", "chain", bar,
                  std::make_unique<ChainElement>(ElementArgs{params, bar, model.num_nodes(), "bar"}, bo));
 
@@ -108,6 +121,8 @@ Model make_model(bool nan_height) {
   ro.k = kRodK;
   ro.own_points = true;
   ro.point_offset = {0, 0, 1};
+  ro.cell_mass = kRodM;
+  ro.cell_inertia = kRodJ;
   model.add_body("rod", "chain", rod,
                  std::make_unique<ChainElement>(ElementArgs{params, rod, model.num_nodes(), "rod"}, ro));
   for (int k = 0; k < 3; ++k) model.add_constraint({k, nullptr});  // bar node 0 fixed

@@ -20,6 +20,7 @@ namespace test_analyses {
 // optionally E_height = w sum z_i. 3 or 6 DOFs per node (rotations carry no energy).
 // output(): the mesh's cells, point field "node_id", cell field "length" = |x_b - x_a|,
 // and with `own_points` the points x + point_offset instead of the nodes.
+// Mass: lumped per cell (mass() gives the cell groups diagonal blocks, the node groups zero).
 struct ChainOptions {
   int dofs = 3;
   double k = 3.0;
@@ -28,6 +29,8 @@ struct ChainOptions {
   bool nan_height_energy = false;  // the height energy reads NaN (its force stays finite)
   bool own_points = false;
   std::array<double, 3> point_offset{0.0, 0.0, 0.0};
+  double cell_mass = 0.0;     // > 0: lumped mass, half of each cell's to each of its nodes
+  double cell_inertia = 0.0;  // 6-DOF: rotational inertia (isotropic), lumped the same way
 };
 
 class ChainElement : public tendril::Element {
@@ -38,6 +41,8 @@ class ChainElement : public tendril::Element {
   std::vector<std::string> energy_parts() const override;
   void evaluate(const tendril::StateView& s, tendril::LocalSink& sink) override;
   tendril::OutputGeometry output(const tendril::StateView& s) const override;
+  bool has_mass() const override { return o_.cell_mass > 0; }
+  void mass(const tendril::StateView& s, tendril::LocalSink& sink) override;
 
  private:
   ChainOptions o_;
@@ -48,8 +53,9 @@ class ChainElement : public tendril::Element {
 // Body "rod": 2 nodes at (0,1,0), (0,2,0), one cell, 6 DOFs, reference orientation a
 // quarter turn about z, output points shifted by (0,0,1). Node 0 of "bar" is fixed.
 // With `nan_height`, the bar's height energy is NaN (for non-finite output checks).
+// Masses per cell: bar kBarM, rod kRodM with rotational inertia kRodJ.
 tendril::Model make_model(bool nan_height = false);
-constexpr double kBarK = 3.0, kBarW = 2.0, kRodK = 5.0;
+constexpr double kBarK = 3.0, kBarW = 2.0, kRodK = 5.0, kBarM = 4.0, kRodM = 6.0, kRodJ = 0.5;
 
 // Known motion at time t: u(X, t) = (0.1 t X0, 0.2 t, 0.05 t X0^2); for 6-DOF nodes
 // q = exp(t theta_n) Q with theta_n = rotation_rate(local node n).

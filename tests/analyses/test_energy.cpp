@@ -51,7 +51,7 @@ TEST(EnergyObserver, ColumnsAndValuesMatchTheClosedForm) {
   auto rows = read_csv(out + "/energy.csv");
   ASSERT_EQ(rows.size(), std::size_t(steps + 2));
   const auto& h = rows[0];
-  ASSERT_EQ(h.size(), 9u);
+  ASSERT_EQ(h.size(), 9u);  // the bodies have mass, but at rest there is no kinetic column
   EXPECT_EQ((std::vector<std::string>(h.begin(), h.begin() + 5)),
             (std::vector<std::string>{"step", "time", "dt", "load_factor", "newton_iterations"}));
   EXPECT_EQ(h.back(), "total");
@@ -76,6 +76,42 @@ TEST(EnergyObserver, ColumnsAndValuesMatchTheClosedForm) {
     EXPECT_NEAR(std::strtod(r[h.size() - 1].c_str(), nullptr), e.bar_spring + e.bar_height + e.rod_spring, 1e-12);
   }
   EXPECT_GT(run.timers().get("output"), 0.0);
+}
+
+TEST(EnergyObserver, KineticEnergyOfMovingBodies) {
+  const std::string out = fresh_dir();
+  Observers obs;
+  tendril::Model model = make_model();
+  FakeRun run(model, out, &obs.loader());
+  auto energy = obs.make("energy", model, out);
+  energy->begin(run);
+  energy->observe(run, run.advance(0, 0.0, 0.1, false));  // at rest: no kinetic column yet
+  auto info = run.advance(1, 0.1, 0.1, true);
+  auto& v = model.state().v;
+  ASSERT_EQ(v.size(), std::size_t(model.num_dofs()));
+  for (std::size_t i = 0; i < v.size(); ++i) v[i] = 0.1 * double(i + 1);
+  energy->observe(run, info);
+  energy->end(run, true);
+
+  // Lumped masses: bar nodes M/2, M, M/2; rod nodes M/2 each with inertia J/2.
+  auto v2 = [&](int n, int first) {
+    double s = 0;
+    for (int k = first; k < first + 3; ++k) s += v[model.node_first_dof(n) + k] * v[model.node_first_dof(n) + k];
+    return s;
+  };
+  const double bar = 0.5 * (kBarM / 2 * v2(0, 0) + kBarM * v2(1, 0) + kBarM / 2 * v2(2, 0));
+  const double rod = 0.5 * (kRodM / 2 * (v2(3, 0) + v2(4, 0)) + kRodJ / 2 * (v2(3, 3) + v2(4, 3)));
+  auto rows = read_csv(out + "/energy.csv");
+  ASSERT_EQ(rows.size(), 3u);
+  const auto& h = rows[0];
+  const int cb = column(h, "bar.kinetic"), cr = column(h, "rod.kinetic");
+  ASSERT_GE(cb, 5);
+  ASSERT_GE(cr, 5);
+  EXPECT_EQ(std::strtod(rows[1][cb].c_str(), nullptr), 0.0);  // column added later: 0 before
+  EXPECT_NEAR(std::strtod(rows[2][cb].c_str(), nullptr), bar, 1e-12);
+  EXPECT_NEAR(std::strtod(rows[2][cr].c_str(), nullptr), rod, 1e-12);
+  const Energies e = expected(model, 0.1);
+  EXPECT_NEAR(std::strtod(rows[2].back().c_str(), nullptr), e.bar_spring + e.bar_height + e.rod_spring + bar + rod, 1e-12);
 }
 
 TEST(EnergyObserver, RewritesAtMostOncePerIntervalAndAlwaysAtTheEnd) {
