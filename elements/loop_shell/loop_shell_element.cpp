@@ -121,24 +121,38 @@ LoopShellElement::LoopShellElement(const ElementArgs& args, ShellProperties prop
       r.weight = weights_[q] * J;
     }
 
-  // Colouring: elements of one colour share no node, so they can be evaluated and
-  // scattered concurrently (greedy, lowest free colour).
-  std::vector<std::vector<int>> node_colours(m.num_nodes());
-  std::vector<int> colour_of(ne);
+  // Two-way split for parallel assembly: sort the elements along the longest extent of the
+  // mesh, give each half to one thread, and move the elements of the second half that share
+  // a node with the first half into a separator evaluated afterwards. The halves share no
+  // node, so their blocks go to the sink concurrently (LocalSink::add's contract), with a
+  // single fork/join per evaluation (colour-by-colour barriers cost more than they save on
+  // a loaded 2-core machine).
+  std::array<double, 3> lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+  for (const auto& p : m.nodes)
+    for (int k = 0; k < 3; ++k) { lo[k] = std::min(lo[k], p[k]); hi[k] = std::max(hi[k], p[k]); }
+  int axis = 0;
+  for (int k = 1; k < 3; ++k) if (hi[k] - lo[k] > hi[axis] - lo[axis]) axis = k;
+  std::vector<std::pair<double, int>> order(ne);
   for (int e = 0; e < ne; ++e) {
-    std::vector<bool> used;
+    const auto& t = surface_->net().triangles[surface_->element_triangle(e)];
+    double c = 0;
+    for (int v : t) c += v < m.num_nodes() ? m.nodes[v][axis] : 0.0;
+    order[e] = {c, e};
+  }
+  std::sort(order.begin(), order.end());
+  std::vector<char> in_first(m.num_nodes(), 0);
+  for (int i = 0; i < ne / 2; ++i) {
+    const int e = order[i].second;
+    first_half_.push_back(e);
     const int* g = couplings_.group(e);
-    for (int k = 0; k < couplings_.group_size(e); ++k)
-      for (int c : node_colours[g[k] - first_node()]) {
-        if (c >= int(used.size())) used.resize(c + 1, false);
-        used[c] = true;
-      }
-    int c = 0;
-    while (c < int(used.size()) && used[c]) ++c;
-    colour_of[e] = c;
-    if (c >= int(colours_.size())) colours_.resize(c + 1);
-    colours_[c].push_back(e);
-    for (int k = 0; k < couplings_.group_size(e); ++k) node_colours[g[k] - first_node()].push_back(c);
+    for (int k = 0; k < couplings_.group_size(e); ++k) in_first[g[k] - first_node()] = 1;
+  }
+  for (int i = ne / 2; i < ne; ++i) {
+    const int e = order[i].second;
+    const int* g = couplings_.group(e);
+    bool touches = false;
+    for (int k = 0; k < couplings_.group_size(e); ++k) touches |= in_first[g[k] - first_node()] != 0;
+    (touches ? separator_ : second_half_).push_back(e);
   }
 }
 
@@ -181,82 +195,117 @@ ReferencePoint LoopShellElement::reference(int e, int q, double s) const {
   return r;
 }
 
+LoopShellElement::LoadState LoopShellElement::loads_at(double t) const {
+  LoadState L;
+  L.s = props_.reference_scale ? props_.reference_scale->value(t) : 1.0;
+  L.p = props_.pressure ? props_.pressure->value(t) : 0.0;
+  const double bscale = props_.body_force_scale ? props_.body_force_scale->value(t) : 1.0;
+  L.b = bscale * Vec3(props_.body_force[0], props_.body_force[1], props_.body_force[2]);
+  L.body = L.b.squaredNorm() > 0;
+  return L;
+}
+
+// One element's energy, gradient (3n) and tangent (3n x 3n, row-major). N is the number of
+// control nodes when known at compile time (12 on regular patches) or Eigen::Dynamic.
+//
+// Every surface quantity is z_k = sum_a T_ka x_a (T: 6 x n shape table), so with the point
+// Hessian H (18 x 18, blocks (k, i), (l, j)) the tangent splits by Cartesian components:
+// K[3a+i][3b+j] = sum_q (T^T G^ij T)_ab with G^ij_kl = H(3k+i, 3l+j) -- six small products
+// instead of one with the 3x sparser Kronecker matrix T (x) I3.
+template <int N>
+void LoopShellElement::element_block(const double* x, int e, const LoadState& L, bool grad, bool hess,
+                                     double* f, double* K, Energies& en) const {
+  using TMat = Eigen::Matrix<double, 6, N, Eigen::RowMajor>;
+  using NMat = Eigen::Matrix<double, N, N>;
+  const int n = couplings_.group_size(e);
+  const int* g = couplings_.group(e);
+  Eigen::Matrix<double, N, 3> X(n, 3);
+  for (int a = 0; a < n; ++a)
+    for (int i = 0; i < 3; ++i) X(a, i) = x[3 * g[a] + i];
+  Eigen::Matrix<double, N, 3> F = Eigen::Matrix<double, N, 3>::Zero(n, 3);
+  NMat Kij[3][3];
+  if (hess)
+    for (int i = 0; i < 3; ++i)
+      for (int j = i; j < 3; ++j) Kij[i][j] = NMat::Zero(n, n);
+  const int nq = int(weights_.size());
+  for (int q = 0; q < nq; ++q) {
+    const Eigen::Map<const TMat> T(table(e, q), 6, n);
+    const Eigen::Matrix<double, 6, 3> Z = T * X;
+    SurfacePoint P;
+    P.x = Z.row(0).transpose(); P.a1 = Z.row(1).transpose(); P.a2 = Z.row(2).transpose();
+    P.a11 = Z.row(3).transpose(); P.a22 = Z.row(4).transpose(); P.a12 = Z.row(5).transpose();
+    const ReferencePoint ref = reference(e, q, L.s);
+    PointEnergy pe;
+    add_kirchhoff_love(P, ref, props_.thickness, grad, hess, pe);
+    en.membrane += pe.membrane;
+    en.bending += pe.bending;
+    if (L.p != 0.0)  // the volume integral runs over the parameter domain
+      en.pressure -= L.p * add_pressure(P, L.p, weights_[q], grad, hess, pe.gradient, pe.hessian);
+    if (L.body) {
+      en.body -= ref.weight * L.b.dot(P.x);
+      pe.gradient.segment<3>(0) -= ref.weight * L.b;
+    }
+    if (!grad) continue;
+    const Eigen::Map<const Eigen::Matrix<double, 6, 3, Eigen::RowMajor>> Gm(pe.gradient.data());
+    F.noalias() += T.transpose() * Gm;
+    if (!hess) continue;
+    for (int i = 0; i < 3; ++i)
+      for (int j = i; j < 3; ++j) {
+        Eigen::Matrix<double, 6, 6> G;
+        for (int k = 0; k < 6; ++k)
+          for (int l = 0; l < 6; ++l) G(k, l) = pe.hessian(3 * k + i, 3 * l + j);
+        const Eigen::Matrix<double, 6, N> GT = G * T;
+        Kij[i][j].noalias() += T.transpose() * GT;
+      }
+  }
+  if (!grad) return;
+  for (int a = 0; a < n; ++a)
+    for (int i = 0; i < 3; ++i) f[3 * a + i] = F(a, i);
+  if (!hess) return;
+  const int m = 3 * n;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      const NMat& B = i <= j ? Kij[i][j] : Kij[j][i];
+      for (int a = 0; a < n; ++a)
+        for (int b = 0; b < n; ++b) K[std::size_t(3 * a + i) * m + 3 * b + j] = i <= j ? B(a, b) : B(b, a);
+    }
+}
+
 void LoopShellElement::evaluate(const StateView& state, LocalSink& sink) {
   const EvalRequest want = sink.request();
   const bool grad = want.force || want.tangent, hess = want.tangent;
-  const double s = props_.reference_scale ? props_.reference_scale->value(state.t) : 1.0;
-  const double p = props_.pressure ? props_.pressure->value(state.t) : 0.0;
-  const double bscale = props_.body_force_scale ? props_.body_force_scale->value(state.t) : 1.0;
-  const Vec3 b = bscale * Vec3(props_.body_force[0], props_.body_force[1], props_.body_force[2]);
-  const bool has_body = b.squaredNorm() > 0;
-  // The position block of z only matters with pressure or body force.
-  const int first_row = (p != 0.0 || has_body) ? 0 : 1;
-  const int nq = int(weights_.size());
-  double membrane = 0, bending = 0, pressure_energy = 0, body_energy = 0;
-
-#pragma omp parallel reduction(+ : membrane, bending, pressure_energy, body_energy)
-  {
+  const LoadState L = loads_at(state.t);
+  auto run = [&](const std::vector<int>& list, Energies& en) {
     const int M = 3 * max_nodes_;
-    std::vector<double> f(M), K(std::size_t(M) * M);
-    Eigen::Matrix<double, 18, Eigen::Dynamic> HB(18, M);
-    for (const auto& colour : colours_) {
-#pragma omp for schedule(static)
-      for (int ci = 0; ci < int(colour.size()); ++ci) {
-        const int e = colour[ci];
-        const int n = couplings_.group_size(e), m = 3 * n;
-        if (grad) std::fill(f.begin(), f.begin() + m, 0.0);
-        if (hess) std::fill(K.begin(), K.begin() + std::size_t(m) * m, 0.0);
-        for (int q = 0; q < nq; ++q) {
-          const SurfacePoint P = surface_point(state.x, e, q);
-          const ReferencePoint ref = reference(e, q, s);
-          PointEnergy pe;
-          add_kirchhoff_love(P, ref, props_.thickness, grad, hess, pe);
-          membrane += pe.membrane;
-          bending += pe.bending;
-          if (p != 0.0)
-            // The volume integral runs over the parameter domain: x . (a1 x a2) carries the area.
-            pressure_energy -= p * add_pressure(P, p, weights_[q], grad, hess, pe.gradient, pe.hessian);
-          if (has_body) {
-            body_energy -= ref.weight * b.dot(P.x);
-            pe.gradient.segment<3>(0) -= ref.weight * b;
-          }
-          if (!grad) continue;
-          // Chain rule to the control points: z_k = sum_a T[k][a] x_a.
-          const double* T = table(e, q);
-          for (int a = 0; a < n; ++a)
-            for (int r = first_row; r < kRows; ++r) {
-              const double c = T[r * n + a];
-              for (int i = 0; i < 3; ++i) f[3 * a + i] += c * pe.gradient(3 * r + i);
-            }
-          if (!hess) continue;
-          // HB = H (T kron I3), then K = (T kron I3)^T HB, using the Kronecker structure.
-          HB.leftCols(m).setZero();
-          for (int bn = 0; bn < n; ++bn)
-            for (int l = first_row; l < kRows; ++l) {
-              const double c = T[l * n + bn];
-              if (c == 0.0) continue;
-              HB.block(0, 3 * bn, 18, 3) += c * pe.hessian.block(0, 3 * l, 18, 3);
-            }
-          for (int a = 0; a < n; ++a)
-            for (int k = first_row; k < kRows; ++k) {
-              const double c = T[k * n + a];
-              if (c == 0.0) continue;
-              for (int i = 0; i < 3; ++i) {
-                double* row = K.data() + std::size_t(3 * a + i) * m;
-                const auto hrow = HB.row(3 * k + i);
-                for (int j = 0; j < m; ++j) row[j] += c * hrow(j);
-              }
-            }
-        }
-        if (grad) sink.add(e, want.force ? f.data() : nullptr, hess ? K.data() : nullptr);
-      }
+    std::vector<double> f(M), K(hess ? std::size_t(M) * M : 0);
+    for (int e : list) {
+      if (couplings_.group_size(e) == 12)
+        element_block<12>(state.x, e, L, grad, hess, f.data(), K.data(), en);
+      else
+        element_block<Eigen::Dynamic>(state.x, e, L, grad, hess, f.data(), K.data(), en);
+      if (grad) sink.add(e, want.force ? f.data() : nullptr, hess ? K.data() : nullptr);
+    }
+  };
+  Energies parts[3];
+  // Small bodies are not worth a thread start.
+  const bool parallel = surface_->num_elements() >= 2000 && omp_get_max_threads() > 1;
+#pragma omp parallel num_threads(2) if (parallel)
+  {
+    if (omp_get_num_threads() == 1) {
+      run(first_half_, parts[0]);
+      run(second_half_, parts[1]);
+    } else {
+      const int t = omp_get_thread_num();
+      run(t == 0 ? first_half_ : second_half_, parts[t]);
     }
   }
+  run(separator_, parts[2]);
   if (want.energy) {
-    sink.add_energy(0, membrane);
-    sink.add_energy(1, bending);
-    sink.add_energy(2, pressure_energy);
-    sink.add_energy(3, body_energy);
+    const double sum[4] = {parts[0].membrane + parts[1].membrane + parts[2].membrane,
+                           parts[0].bending + parts[1].bending + parts[2].bending,
+                           parts[0].pressure + parts[1].pressure + parts[2].pressure,
+                           parts[0].body + parts[1].body + parts[2].body};
+    for (int k = 0; k < 4; ++k) sink.add_energy(k, sum[k]);
   }
 }
 

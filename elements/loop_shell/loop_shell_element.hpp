@@ -43,7 +43,7 @@ class LoopShellElement : public Element {
 
   // Volume enclosed by the limit surface (meaningful for closed, outward-oriented surfaces).
   double enclosed_volume(const StateView& state) const;
-  int num_colours() const { return int(colours_.size()); }
+  int separator_size() const { return int(separator_.size()); }
   int num_irregular() const;
 
  private:
@@ -51,6 +51,12 @@ class LoopShellElement : public Element {
     int shape = 0;        // index of the first quadrature point's table in tables_
     bool shared = false;  // uses the shared regular table
   };
+  struct LoadState { double s = 1, p = 0; Vec3 b = Vec3::Zero(); bool body = false; };
+  struct Energies { double membrane = 0, bending = 0, pressure = 0, body = 0; };
+  LoadState loads_at(double t) const;
+  template <int N>
+  void element_block(const double* x, int e, const LoadState& L, bool grad, bool hess, double* f,
+                     double* K, Energies& en) const;
   // Shape functions at one quadrature point: 6 rows (N, N_1, N_2, N_11, N_22, N_12) x n.
   const double* table(int e, int q) const;
   SurfacePoint surface_point(const double* x, int e, int q) const;
@@ -64,7 +70,8 @@ class LoopShellElement : public Element {
   std::vector<double> tables_;             // other patches
   std::vector<ElementData> data_;
   std::vector<ReferencePoint> reference_;  // per element and quadrature point, at s = 1
-  std::vector<std::vector<int>> colours_;  // elements sharing no node, per colour
+  // Parallel assembly: the halves share no node; the separator runs after them.
+  std::vector<int> first_half_, second_half_, separator_;
   int max_nodes_ = 0;
 };
 

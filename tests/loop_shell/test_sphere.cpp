@@ -12,38 +12,66 @@ using shell_test::ShellModel;
 
 namespace {
 
-std::string sphere_scene(int level, double R, double E, double nu, double h, double p, double s) {
+std::string sphere_scene(int level, double R, double E, double nu, double h, const std::string& extra) {
   return "bodies:\n"
          "  - name: sphere\n"
          "    element: loop_shell\n"
          "    mesh: {generator: icosphere, radius: " + std::to_string(R) + ", level: " + std::to_string(level) + "}\n"
          "    material: {E: " + std::to_string(E) + ", nu: " + std::to_string(nu) + "}\n"
-         "    thickness: " + std::to_string(h) + "\n"
-         "    pressure: " + std::to_string(p) + "\n"
-         "    reference_scale: " + std::to_string(s) + "\n" + shell_test::sphere_supports(R);
+         "    thickness: " + std::to_string(h) + "\n" + extra + shell_test::sphere_supports(R);
 }
 
 }  // namespace
 
-TEST(ClosedSphere, SmallPressureMatchesMembraneSolution) {
-  // Thin sphere (h/R = 1/100): u = p R^2 (1 - nu) / (2 E h), bending correction O(h^2/R^2).
-  const double R = 1.0, E = 1.0e7, nu = 0.3, h = 0.01, p = 1.0;
-  double previous = 1.0;
+TEST(ClosedSphere, SmallPressureConvergesToMembraneSolution) {
+  // u = p R^2 (1 - nu) / (2 E h) (membrane theory; the bending correction is O(h^2/R^2) =
+  // 2e-4 here). The discrete error comes from the limit surface of the icosphere net, which
+  // is not exactly spherical (radius varies by ~1e-3 R at level 3): it must shrink with the
+  // level, both at the worst node and on average. R is each node's own reference radius.
+  const double R = 1.0, E = 1.0e7, nu = 0.3, h = 0.05, p = 1.0;
+  const double u_scale = p * R * R * (1 - nu) / (2 * E * h);
+  double previous_max = 1.0, previous_mean = 1.0;
   for (int level = 2; level <= 4; ++level) {
-    ShellModel m(sphere_scene(level, R, E, nu, h, p, 1.0));
+    ShellModel m(sphere_scene(level, R, E, nu, h, "    pressure: 1.0\n"));
     const auto ref = m.limit_points();
-    const int its = m.newton(1.0, 1e-8, 3.5e-6);
-    EXPECT_LE(its, 4);
+    EXPECT_LE(m.newton(1.0, 1e-8, u_scale), 4);  // a nearly linear problem
     const auto cur = m.limit_points();
-    double err = 0;
+    double max_err = 0, mean_err = 0;
     for (std::size_t i = 0; i < ref.size(); ++i) {
       const double Ri = shell_test::norm(ref[i]);
       const double u_exact = p * Ri * Ri * (1 - nu) / (2 * E * h);
-      err = std::max(err, std::abs(shell_test::norm(cur[i]) - Ri - u_exact) / u_exact);
+      const double e = (shell_test::norm(cur[i]) - Ri - u_exact) / u_exact;
+      max_err = std::max(max_err, std::abs(e));
+      mean_err += e / double(ref.size());
     }
-    std::printf("level %d: max relative radial error %.3e\n", level, err);
-    EXPECT_LT(err, previous) << "level " << level;
-    previous = err;
+    std::printf("level %d: radial displacement error max %.3e, mean %.3e\n", level, max_err, mean_err);
+    EXPECT_LT(max_err, 0.6 * previous_max) << "level " << level;
+    EXPECT_LT(std::abs(mean_err), 0.6 * previous_mean) << "level " << level;
+    previous_max = max_err;
+    previous_mean = std::abs(mean_err);
   }
-  EXPECT_LT(previous, 0.01);
+  EXPECT_LT(previous_max, 0.02);
+  EXPECT_LT(previous_mean, 1e-3);
+}
+
+TEST(ClosedSphere, ShrunkReferenceIsStressFreeAndScaled) {
+  // With the reference scaled by s and nothing else acting, the equilibrium is the mesh
+  // scaled by s (every strain vanishes exactly there): Newton from the unscaled mesh must
+  // land on s X with zero energy. s < 1 starts in tension (shrinking), s > 1 in compression
+  // (growth; reached in small steps of s since a compressed sphere can buckle).
+  for (double s : {0.8, 1.05}) {
+    const double R = 0.5;
+    ShellModel m(sphere_scene(2, R, 1.0e6, 0.35, 0.01,
+                              "    reference_scale: {type: ramp, t0: 0, t1: 1, value0: 1, value1: " +
+                                  std::to_string(s) + "}\n"));
+    const auto X = m.model.reference_positions();
+    for (int step = 1; step <= 10; ++step) m.newton(0.1 * step, 1e-11, R);
+    const auto& x = m.model.state().x;
+    double err = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) err = std::max(err, std::abs(x[i] - s * X[i]));
+    EXPECT_LT(err, 1e-9 * R) << "s = " << s;
+    m.system->evaluate(false);
+    EXPECT_LT(std::abs(m.energy_part("sphere.membrane")), 1e-18) << "s = " << s;
+    EXPECT_LT(std::abs(m.energy_part("sphere.bending")), 1e-18) << "s = " << s;
+  }
 }

@@ -1,0 +1,4 @@
+# Loop shell timing and accuracy studies (not run in CI).
+add_executable(loop_shell_sphere_newton sphere_newton.cpp)
+target_link_libraries(loop_shell_sphere_newton PRIVATE tendril_core)
+add_dependencies(loop_shell_sphere_newton tendril_loop_shell)
