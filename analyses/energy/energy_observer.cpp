@@ -3,9 +3,9 @@
 #include <filesystem>
 
 #include <tendril/output.hpp>
+#include <tendril/timers.hpp>
 
 #include "kinetic_energy.hpp"
-#include <tendril/timers.hpp>
 
 namespace tendril::analyses {
 namespace {
