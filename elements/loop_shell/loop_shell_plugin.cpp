@@ -1,5 +1,6 @@
 // Registration of the "loop_shell" element and the "icosphere" mesh generator, with the
 // element's parameter schema and its conformance samples.
+#include <cmath>
 #include <memory>
 
 #include <tendril/plugin.hpp>
@@ -77,7 +78,47 @@ Mesh make_icosphere(const Params& p, const std::string&) {
   return icosphere(p.real("radius"), int(p.integer("level")), {c[0], c[1], c[2]});
 }
 
+Schema lattice_schema(bool cylinder) {
+  Schema s;
+  if (cylinder) {
+    s.real("radius", "m", "cylinder radius (axis along x)").required().positive();
+    s.real("length", "m", "length along the axis").required().positive();
+    s.real("opening", "deg", "opening angle, symmetric about +z").required().positive().at_most(360);
+  } else {
+    s.add("size", ParamType::RealList, "m", "side lengths [lx, ly] in the xy-plane").required().size(2);
+    s.add("origin", ParamType::RealList, "m", "corner (0, 0)").defaults(std::vector<double>{0, 0, 0}).size(3);
+  }
+  s.add("elements", ParamType::IntegerList, "-", cylinder ? "cells [along the axis, around]" : "cells [nx, ny]")
+      .required()
+      .size(2);
+  s.integer("ghost_layers", "node rows beyond every edge that only supply control points (0 or 1)")
+      .defaults(std::int64_t{1})
+      .at_least(0)
+      .at_most(2);
+  return s;
+}
+
+Mesh make_rectangle(const Params& p, const std::string&) {
+  const auto& L = p.reals("size");
+  const auto& n = p.integers("elements");
+  const auto& o = p.reals("origin");
+  if (!(L[0] > 0 && L[1] > 0)) throw InputError(p.where("size"), "side lengths must be positive");
+  if (n[0] < 1 || n[1] < 1) throw InputError(p.where("elements"), "needs at least one cell each way");
+  return rectangle(L[0], L[1], int(n[0]), int(n[1]), int(p.integer("ghost_layers")), {o[0], o[1], o[2]});
+}
+
+Mesh make_cylinder_patch(const Params& p, const std::string&) {
+  const auto& n = p.integers("elements");
+  if (n[0] < 1 || n[1] < 1) throw InputError(p.where("elements"), "needs at least one cell each way");
+  return cylinder_patch(p.real("radius"), p.real("length"), p.real("opening") * M_PI / 180.0, int(n[0]),
+                        int(n[1]), int(p.integer("ghost_layers")));
+}
+
 void register_types(Registry& r) {
+  r.add_mesh_generator("rectangle", "flat three-direction lattice in the xy-plane, with ghost rows",
+                       lattice_schema(false), make_rectangle);
+  r.add_mesh_generator("cylinder_patch", "part of a cylinder around the x axis, with ghost rows",
+                       lattice_schema(true), make_cylinder_patch);
   r.add_element("loop_shell",
                 "Kirchhoff-Love thin sheet on a Loop subdivision surface (St. Venant-Kirchhoff), "
                 "3 DOFs per node; energy parts membrane, bending, pressure (-pV), body_force",

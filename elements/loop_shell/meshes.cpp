@@ -78,4 +78,46 @@ Mesh icosphere(double radius, int level, const std::array<double, 3>& center) {
   return m;
 }
 
+namespace {
+
+// Lattice triangles over nodes (i, j) with a position map; see meshes.hpp for the numbering.
+template <class Position>
+Mesh lattice(int nx, int ny, int g, Position pos, const std::string& description) {
+  if (nx < 1 || ny < 1 || g < 0) throw std::invalid_argument("lattice mesh needs nx, ny >= 1 and ghost_layers >= 0");
+  Mesh m;
+  m.nodes_per_cell = 3;
+  const int rows = ny + 1 + 2 * g;
+  for (int i = -g; i <= nx + g; ++i)
+    for (int j = -g; j <= ny + g; ++j) m.nodes.push_back(pos(i, j));
+  auto id = [&](int i, int j) { return (i + g) * rows + (j + g); };
+  for (int i = -g; i < nx + g; ++i)
+    for (int j = -g; j < ny + g; ++j) {
+      for (int v : {id(i, j), id(i + 1, j), id(i, j + 1)}) m.cells.push_back(v);
+      for (int v : {id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)}) m.cells.push_back(v);
+    }
+  m.description = description;
+  return m;
+}
+
+}  // namespace
+
+Mesh rectangle(double lx, double ly, int nx, int ny, int ghost_layers, const std::array<double, 3>& origin) {
+  const double dx = lx / nx, dy = ly / ny;
+  return lattice(nx, ny, ghost_layers,
+                 [&](int i, int j) { return std::array<double, 3>{origin[0] + i * dx, origin[1] + j * dy, origin[2]}; },
+                 "rectangle " + std::to_string(nx) + "x" + std::to_string(ny) + " ghost layers " +
+                     std::to_string(ghost_layers));
+}
+
+Mesh cylinder_patch(double radius, double length, double opening, int nx, int nt, int ghost_layers) {
+  const double dx = length / nx, dt = opening / nt;
+  return lattice(nx, nt, ghost_layers,
+                 [&](int i, int j) {
+                   const double t = -0.5 * opening + j * dt;
+                   return std::array<double, 3>{i * dx, radius * std::sin(t), radius * std::cos(t)};
+                 },
+                 "cylinder patch " + std::to_string(nx) + "x" + std::to_string(nt) + " ghost layers " +
+                     std::to_string(ghost_layers));
+}
+
 }  // namespace tendril::loop_shell

@@ -13,4 +13,19 @@ namespace tendril::loop_shell {
 
 Mesh icosphere(double radius, int level, const std::array<double, 3>& center = {0, 0, 0});
 
+// Structured three-direction lattices (every interior vertex has valence 6) on a parameter
+// rectangle [0, nx] x [0, ny] of cells, each cell split by the diagonal (i+1, j)-(i, j+1).
+// `ghost_layers` extra rows of nodes and triangles continue the surface beyond each edge:
+// the triangles that touch them only supply control points (Cirak & Ortiz 2001 ghost
+// vertices), so the energy lives exactly on the nominal surface. Clamped edges fix the edge
+// row and the ghost row; simply supported edges fix only the edge row.
+// Node (i, j), i in [-g, nx + g], is number (i + g) * (ny + 1 + 2g) + (j + g).
+Mesh rectangle(double lx, double ly, int nx, int ny, int ghost_layers,
+               const std::array<double, 3>& origin = {0, 0, 0});
+// Part of a cylinder of radius R around the x axis: x in [0, length], angle theta in
+// [-opening/2, opening/2] from the +z axis, position (x, R sin(theta), R cos(theta));
+// normals point away from the axis.
+Mesh cylinder_patch(double radius, double length, double opening_radians, int nx, int ntheta,
+                    int ghost_layers);
+
 }  // namespace tendril::loop_shell
