@@ -97,6 +97,25 @@ TEST_F(Cli, CheckOnABadSceneExitsTwoAndNamesFileLineAndKey) {
   EXPECT_TRUE(contains(r.output, "out of range")) << r.output;
 }
 
+TEST_F(Cli, CheckCatchesANodeOutsideTheBody) {
+  // `check` must not call valid what `run` rejects.
+  std::string text = kBar;
+  text.replace(text.find("{nodes: [1], fix: [uy, uz]}"), 27, "{nodes: [2], fix: [uy, uz]}");
+  const std::string scene = write("bad_node.yaml", text);
+  const Result r = tendril("check '" + scene + "'");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_TRUE(contains(r.output, scene + ":9 (bodies.0.boundary.1.nodes)")) << r.output;
+}
+
+TEST_F(Cli, RunOnAMalformedPointExitsTwo) {
+  std::string text = kBar;
+  text.replace(text.find("{nodes: [1], fix: [uy, uz]}"), 27, "{near: [one, 0, 0], fix: [uy, uz]}");
+  const std::string scene = write("bad_near.yaml", text);
+  const Result r = tendril("run '" + scene + "' --quiet --out '" + (dir_ / "out").string() + "'");
+  EXPECT_EQ(r.status, 2) << "bad input, not a failed run: " << r.output;
+  EXPECT_TRUE(contains(r.output, scene + ":9 (bodies.0.boundary.1.near)")) << r.output;
+}
+
 TEST_F(Cli, CheckReportsABadOverride) {
   const std::string scene = write("bar.yaml", kBar);
   const Result r = tendril("check '" + scene + "' --set bodies.bar.section.A=-1");

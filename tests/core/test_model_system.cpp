@@ -361,3 +361,24 @@ TEST(System, SetTimeTwiceAtTheSameTimeChangesNothing) {
   for (int i = 0; i < 10; ++i) sys.set_time(0.3);
   EXPECT_EQ(std::memcmp(q.data(), m.state().q.data(), sizeof(double) * q.size()), 0);
 }
+
+TEST(System, PrescribedRotationWithANonZeroInitialValueIsApplied) {
+  // rz = 0.5 rad from the start (constant), and rx = 0.2 + 0.1 t on the other node: the value
+  // at t is the rotation from the reference, as for prescribed translations (x = X + u(t)).
+  Model m;
+  add_chain(m, "a", 2, 1.0, 6);
+  m.add_constraint({5, make_constant(0.5)});
+  m.add_constraint({9, make_linear(0.2, 0.1)});
+  m.finalize();
+  Timers timers;
+  System sys(m, timers);
+  for (double t : {0.0, 1.0}) {
+    sys.set_time(t);
+    const auto q0 = so3::exp({0.0, 0.0, 0.5});
+    const auto q1 = so3::exp({0.2 + 0.1 * t, 0.0, 0.0});
+    for (int k = 0; k < 4; ++k) {
+      EXPECT_NEAR(m.state().q[k], q0[k], 1e-15) << "t = " << t;
+      EXPECT_NEAR(m.state().q[4 + k], q1[k], 1e-15) << "t = " << t;
+    }
+  }
+}

@@ -420,3 +420,61 @@ TEST_F(SceneErrors, SceneWithoutBodiesOrIntegrator) {
   ASSERT_TRUE(f.has_value());
   EXPECT_EQ(f->where().key, "integrator") << f->what();
 }
+
+TEST_F(SceneErrors, NonNumericNearPointIsAnInputError) {
+  const auto e = error_of(R"(bodies:
+  - name: bar
+    element: truss
+    mesh: {generator: explicit, nodes: [[0, 0, 0], [1, 0, 0]], cells: [[0, 1]]}
+    material: {E: 2.0e11}
+    section: {A: 1.0e-4}
+    boundary:
+      - {near: [one, 0, 0], fix: all}
+)");
+  expect_at(e, 8, "bodies.0.boundary.0.near");
+}
+
+TEST_F(SceneErrors, NonNumericPlanePositionIsAnInputError) {
+  const auto e = error_of(R"(bodies:
+  - name: bar
+    element: truss
+    mesh: {generator: explicit, nodes: [[0, 0, 0], [1, 0, 0]], cells: [[0, 1]]}
+    material: {E: 2.0e11}
+    section: {A: 1.0e-4}
+    boundary:
+      - {plane: {axis: x, at: left}, fix: all}
+)");
+  ASSERT_TRUE(e.has_value());
+  EXPECT_EQ(e->where().line, 8) << e->what();
+  EXPECT_TRUE(contains(e->where().key, "bodies.0.boundary.0.plane")) << e->what();
+}
+
+// `tendril check` validates without building; node selections and DOF names must still be
+// checked then, or `check` calls a scene valid that `run` rejects.
+TEST_F(SceneErrors, ValidationAloneCatchesANodeOutsideTheBody) {
+  const auto e = error_of(std::string(R"(bodies:
+  - name: bar
+    element: truss
+    mesh: {generator: explicit, nodes: [[0, 0, 0], [1, 0, 0]], cells: [[0, 1]]}
+    material: {E: 2.0e11}
+    section: {A: 1.0e-4}
+    boundary:
+      - {nodes: [5], fix: all}
+)") + "integrator: {type: static}\n",
+                          Mode::Validate);
+  expect_at(e, 8, "bodies.0.boundary.0.nodes");
+}
+
+TEST_F(SceneErrors, ValidationAloneCatchesARotationalDofOnAThreeDofBody) {
+  const auto e = error_of(std::string(R"(bodies:
+  - name: bar
+    element: truss
+    mesh: {generator: explicit, nodes: [[0, 0, 0], [1, 0, 0]], cells: [[0, 1]]}
+    material: {E: 2.0e11}
+    section: {A: 1.0e-4}
+    boundary:
+      - {nodes: [0], fix: [rx]}
+)") + "integrator: {type: static}\n",
+                          Mode::Validate);
+  expect_at(e, 8, "bodies.0.boundary.0.fix");
+}
