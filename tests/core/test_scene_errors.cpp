@@ -478,3 +478,18 @@ TEST_F(SceneErrors, ValidationAloneCatchesARotationalDofOnAThreeDofBody) {
                           Mode::Validate);
   expect_at(e, 8, "bodies.0.boundary.0.fix");
 }
+
+TEST_F(SceneErrors, RingNeedsAtLeastThreeElements) {
+  // With 1 or 2 elements a "ring" has a cell from a node to itself or two identical cells.
+  for (const char* n : {"1", "2"}) {
+    const auto e = error_of(std::string(R"(bodies:
+  - name: ring
+    element: test_rod
+    mesh: {generator: ring, radius: 1.0, elements: )") + n + R"(}
+    material: {E: 1.0}
+)");
+    ASSERT_TRUE(e.has_value());
+    EXPECT_EQ(e->where().line, 4) << e->what();
+    EXPECT_TRUE(contains(e->where().key, "bodies.0.mesh")) << e->what();
+  }
+}
