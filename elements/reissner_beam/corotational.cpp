@@ -80,69 +80,69 @@ void evaluate_corotational(const Vec3& x1, const Vec3& x2, const Mat3& R1, const
   if (want_gradient) out.gradient = B.transpose() * f;
   if (!want_tangent) return;
 
+  // Tangent Dg, written with Omega = E Wr (Wr = rows w1, w2, w3) so that every term is a
+  // few 3x12 blocks (see docs/reissner-beam.md for the derivation):
+  //   Dg = B^T K_l B                                  material
+  //      + N/l (I - e1 e1^T) in the position blocks    variation of r
+  //      + sum_i (P_i - Omega)^T (-M_i^ Omega)         d(E mu_i) = omega x M_i + ...
+  //      + sum_i A_i^T D_i B_i                         variation of T^{-T}(theta_i)
+  //      - sum_k [w_k^T (e_k x V)^T Omega + (e_k.V) dw_k]   variation of Omega^T, V = M1 + M2
+  // With A_i = Esel_i - Wr and Omega = E Wr, the Omega^T V^ Omega parts of the third and fifth
+  // lines cancel, and everything else gathers into
+  //   rows a1/a2: +/- Qa,  rows phi_i: E (G_i - mu_i^ Wr) - c1/s dv_i,  plus Wr^T Zw,
+  // with G_i = T_i^{-T} (K_l B)_i + D_i B_i, mu_i = T_i^{-T} m_i (local), c = E^T V.
   const double N = f(0);
   const Vec3 m1 = f.segment<3>(1), m2 = f.segment<3>(4);
-  const Vec3 M1 = E * (Ti1.transpose() * m1), M2 = E * (Ti2.transpose() * m2);  // spatial moments
-  const Vec3 V = M1 + M2;
+  const Vec3 mu1 = Ti1.transpose() * m1, mu2 = Ti2.transpose() * m2;  // local spin moments
+  const Vec3 cV = mu1 + mu2;                                           // E^T V
+  Mat3x12 Wr;
+  Wr.row(0) = w1; Wr.row(1) = w2; Wr.row(2) = w3;
+  const Eigen::Matrix<double, 7, 12> F = local.K.lazyProduct(B);
+  const Mat3x12 G1 = Ti1.transpose() * F.middleRows<3>(1) +
+                     tangent_inverse_transpose_derivative(out.theta1, m1) * B.middleRows<3>(1);
+  const Mat3x12 G2 = Ti2.transpose() * F.middleRows<3>(4) +
+                     tangent_inverse_transpose_derivative(out.theta2, m2) * B.middleRows<3>(4);
 
-  Mat12 K = B.transpose() * local.K * B;  // material part
+  Mat12 K;
+  // Wr^T Zw: the parts whose left factor is Wr (from A_i = Esel_i - Wr and the rank-one parts
+  // of dw_k).
+  Row12 ds = (e2.cross(p)).transpose() * Omega, dc = (e1.cross(p)).transpose() * Omega;
+  ds.segment<3>(3) += 0.5 * p1.cross(e2).transpose();
+  ds.segment<3>(9) += 0.5 * p2.cross(e2).transpose();
+  dc.segment<3>(3) += 0.5 * p1.cross(e1).transpose();
+  dc.segment<3>(9) += 0.5 * p2.cross(e1).transpose();
+  Mat3x12 Zw = -(G1 + G2);
+  Zw.row(0) += (cV(0) / s) * ds;
+  Zw.row(1) += (cV(1) / l) * r;
+  Zw.row(2) += (cV(2) / l) * r;
+  K.noalias() = Wr.transpose().lazyProduct(Zw);  // small: skip the blocked GEMM path
 
-  // Variation of r (the axial direction): N/l (I - e1 e1^T) in the position blocks.
+  // Position rows: r^T F_0, the variation of r, and -(e_k.V) times the row blocks of dw_k.
+  const Mat3x12 S3 = skew(e3) * Omega, S2 = skew(e2) * Omega;  // d e3 = -S3 dxi, d e2 = -S2 dxi
+  const Mat3x12 da = (e3 * dc - c * S3) / l - (c / (l * l)) * e3 * r;
+  const Mat3x12 Qa = -e1 * F.row(0) + (cV(1) * S3 - cV(2) * S2) / l - (cV(0) / s) * da;
+  K.middleRows<3>(0) += Qa;
+  K.middleRows<3>(6) -= Qa;
   const Mat3 Pm = (Mat3::Identity() - e1 * e1.transpose()) * (N / l);
   K.block<3, 3>(0, 0) += Pm;
   K.block<3, 3>(6, 6) += Pm;
   K.block<3, 3>(0, 6) -= Pm;
   K.block<3, 3>(6, 0) -= Pm;
 
-  // Variation of the spatial moments by the frame spin: d(E mu_i) = omega x M_i + ...
-  // contributes sum_i (P_i - Omega)^T (-M_i^) Omega.
-  {
-    const Mat3x12 Y1 = skew(M1) * Omega, Y2 = skew(M2) * Omega;
-    K.middleRows<3>(3) -= Y1;
-    K.middleRows<3>(9) -= Y2;
-    K += Omega.transpose() * (Y1 + Y2);
-  }
+  // Rotation rows of node i.
+  auto rotation_rows = [&](const Mat3x12& Gi, const Vec3& mui, const Vec3& pi, int col) {
+    Mat3x12 rows = E * (Gi - skew(mui) * Wr);
+    // -(e1.V)/s times the director block of dv: 1/2 d(p_i x e3).
+    const double f1 = -0.5 * cV(0) / s;
+    rows.noalias() += (f1 * (pi.dot(e3) * Mat3::Identity() - e3 * pi.transpose())) * Omega;
+    rows.block<3, 3>(0, col) += f1 * (pi * e3.transpose() - e3.dot(pi) * Mat3::Identity());
+    return rows;
+  };
+  K.middleRows<3>(3) += rotation_rows(G1, mu1, p1, 3);
+  K.middleRows<3>(9) += rotation_rows(G2, mu2, p2, 9);
 
-  // Variation of T^{-T}(theta_i) at fixed local moment: A_i^T D_i B_i.
-  K += A1.transpose() * (tangent_inverse_transpose_derivative(out.theta1, m1) * B.middleRows<3>(1));
-  K += A2.transpose() * (tangent_inverse_transpose_derivative(out.theta2, m2) * B.middleRows<3>(4));
-
-  // Variation of Omega^T itself: -sum_k [ w_k^T (e_k x V)^T Omega + (e_k.V) dw_k ].
-  K -= w1.transpose() * (e1.cross(V).transpose() * Omega);
-  K -= w2.transpose() * (e2.cross(V).transpose() * Omega);
-  K -= w3.transpose() * (e3.cross(V).transpose() * Omega);
-  {
-    const Mat3x12 S3 = skew(e3) * Omega, S2 = skew(e2) * Omega;  // d e3 = -e3^ Omega dxi, ...
-    // dw2 = [d e3, 0, -d e3, 0]/l - w2^T dl/l with d e3 = -(e3^) Omega, dl = r.
-    Mat12 W2 = -w2.transpose() * r / l;
-    W2.middleRows<3>(0) -= S3 / l;
-    W2.middleRows<3>(6) += S3 / l;
-    // dw3 = [-d e2, 0, d e2, 0]/l - w3^T dl/l with d e2 = -(e2^) Omega.
-    Mat12 W3 = -w3.transpose() * r / l;
-    W3.middleRows<3>(0) += S2 / l;
-    W3.middleRows<3>(6) -= S2 / l;
-    // dw1 = dv/s - w1^T ds/s for w1 = v/s.
-    Row12 dc = (e1.cross(p)).transpose() * Omega, ds = (e2.cross(p)).transpose() * Omega;
-    dc.segment<3>(3) += 0.5 * p1.cross(e1).transpose();
-    dc.segment<3>(9) += 0.5 * p2.cross(e1).transpose();
-    ds.segment<3>(3) += 0.5 * p1.cross(e2).transpose();
-    ds.segment<3>(9) += 0.5 * p2.cross(e2).transpose();
-    Mat12 dv = Mat12::Zero();
-    const Mat3x12 da = (e3 * dc - c * S3) / l - (c / (l * l)) * e3 * r;
-    dv.middleRows<3>(0) = da;
-    dv.middleRows<3>(6) = -da;
-    auto director_block = [&](const Vec3& pi, int col) {
-      Mat3x12 blk = 0.5 * (pi.dot(e3) * Mat3::Identity() - e3 * pi.transpose()) * Omega;
-      blk.block<3, 3>(0, col) += 0.5 * (pi * e3.transpose() - e3.dot(pi) * Mat3::Identity());
-      return blk;
-    };
-    dv.middleRows<3>(3) = director_block(p1, 3);
-    dv.middleRows<3>(9) = director_block(p2, 9);
-    const Mat12 W1 = dv / s - w1.transpose() * ds / s;
-    K -= e1.dot(V) * W1 + e2.dot(V) * W2 + e3.dot(V) * W3;
-  }
-
-  out.tangent = 0.5 * (K + K.transpose());
+  for (int j = 0; j < 12; ++j)
+    for (int i = 0; i <= j; ++i) out.tangent(i, j) = out.tangent(j, i) = 0.5 * (K(i, j) + K(j, i));
 }
 
 }  // namespace tendril::beam
