@@ -112,15 +112,20 @@ TEST_P(ArcLength, TracesSnapThroughOnTheExactPath) {
     w_max = std::max(w_max, path[i].w);
     if (path[i].w > w_limit && path[i].w < w_limit2) on_unstable_branch = true;
     if (i > 0 && path[i].P < path[i - 1].P) load_decreased = true;
-    if (i > 0) EXPECT_GT(path[i].w, path[i - 1].w) << "the path turned back at step " << i;
+    if (i > 0) {
+      EXPECT_GT(path[i].w, path[i - 1].w) << "the path turned back at step " << i;
+    }
   }
   EXPECT_TRUE(on_unstable_branch);
   EXPECT_TRUE(load_decreased);
   EXPECT_GT(w_max, w_snap);
   EXPECT_EQ(run->stats().stop_reason, "stop.displacement reached");
   // The limit load is not exceeded anywhere on the path (it is the path's maximum before w₃).
-  for (const auto& p : path)
-    if (p.w < w_snap) EXPECT_LE(p.P, P_max * (1 + 1e-6));
+  for (const auto& p : path) {
+    if (p.w < w_snap) {
+      EXPECT_LE(p.P, P_max * (1 + 1e-6));
+    }
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Predictors, ArcLength,
