@@ -2,5 +2,11 @@
 # bench/reissner_beam).
 tendril_add_test(test_reissner_beam
   SOURCES beam_fixture.cpp corotational_test.cpp linear_statics_test.cpp large_deflection_test.cpp
-          buckling_test.cpp ring_growth_test.cpp element_io_test.cpp
+          buckling_test.cpp ring_growth_test.cpp element_io_test.cpp static_buckling_test.cpp
   LIBRARIES reissner_beam_impl Eigen3::Eigen)
+# Scenes in the tests load the plugins from the build tree.
+foreach(plugin tendril_reissner_beam tendril_static)
+  if(TARGET ${plugin})
+    add_dependencies(test_reissner_beam ${plugin})
+  endif()
+endforeach()
