@@ -13,10 +13,36 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// Size of the model's reference configuration (bounding-box diagonal).
+double model_size(const Model& m) {
+  const auto& X = m.reference_positions();
+  double lo[3] = {kInf, kInf, kInf}, hi[3] = {-kInf, -kInf, -kInf};
+  for (std::size_t i = 0; i < X.size(); ++i) {
+    lo[i % 3] = std::min(lo[i % 3], X[i]);
+    hi[i % 3] = std::max(hi[i % 3], X[i]);
+  }
+  double d2 = 0;
+  for (int k = 0; k < 3; ++k) d2 += (hi[k] - lo[k]) * (hi[k] - lo[k]);
+  return d2 > 0 ? std::sqrt(d2) : 1.0;
+}
+
 // Force scale of the residual test: the applied loads or the internal forces including the
 // reactions, whichever is larger (a purely displacement-driven problem has f_ext = 0).
 double force_scale(const System& sys) {
   return std::max(norm(sys.external_force()), norm(sys.internal_force_all_dofs()));
+}
+
+// An unloaded, stress-free state has residual and force scale both at round-off level, where
+// a relative test cannot pass. Below this absolute floor the residual counts as zero: the
+// force that moves the stiffest DOF by 1e-12 of the model size, far below any physics.
+double roundoff_floor(const System& sys) {
+  double kmax = 0;
+  const SparseMatrix& K = sys.tangent();
+  for (int j = 0; j < K.n && !K.value.empty(); ++j) {
+    const int last = K.col_ptr[j + 1] - 1;  // rows sorted: the diagonal is the column's last entry
+    if (last >= K.col_ptr[j] && K.row[last] == j) kmax = std::max(kmax, std::fabs(K.value[last]));
+  }
+  return 1e-12 * kmax * model_size(sys.model());
 }
 
 }  // namespace
@@ -25,7 +51,7 @@ bool Newton::residual_small(double* residual_norm) const {
   const double r = norm(sys_.residual());
   if (residual_norm) *residual_norm = r;
   if (!std::isfinite(r)) return false;
-  return opt_.tolerance <= 0.0 || r <= opt_.tolerance * force_scale(sys_);
+  return opt_.tolerance <= 0.0 || r <= std::max(opt_.tolerance * force_scale(sys_), roundoff_floor(sys_));
 }
 
 bool Newton::factorize(int& negative_pivots, std::string& why) {
