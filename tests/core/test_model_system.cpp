@@ -382,3 +382,23 @@ TEST(System, PrescribedRotationWithANonZeroInitialValueIsApplied) {
     }
   }
 }
+
+TEST(System, GroupListingANodeTwiceAssemblesTheFullLocalTangent) {
+  // A spring from node 2 to itself has E = 0 whatever the state: its local tangent
+  // k [[I, -I], [-I, I]] sums to zero on node 2's block. Assembly must add all four blocks of
+  // a group whose nodes repeat (the diagonal slot collects K_ii + K_jj + K_ij + K_ji).
+  Model m;
+  add_chain(m, "a", 3, 3.0, 3);
+  for (int d = 0; d < 3; ++d) m.add_constraint({d, nullptr});
+  auto pairs = std::make_unique<PairSprings>(5.0);
+  pairs->add_pair(2, 2);
+  m.add_interaction({"self", "pairs", {0}, std::move(pairs)});
+  m.finalize();
+  Timers timers;
+  System sys(m, timers);
+  m.state().x[6] = 2.5;
+  sys.evaluate(true);
+  EXPECT_EQ(sys.energy_parts()[1].second, 0.0);
+  EXPECT_EQ(sys.internal_force()[3], 3.0 * 0.5);
+  for (int i = 3; i < 6; ++i) EXPECT_EQ(entry(sys.tangent(), i, i), 3.0) << i;  // the chain's k only
+}
