@@ -1,0 +1,95 @@
+#include "checkpoint.hpp"
+
+#include <charconv>
+#include <fstream>
+#include <sstream>
+
+#include <tendril/error.hpp>
+#include <tendril/output.hpp>
+
+namespace tendril::dynamics {
+namespace {
+
+// One line: "<name> <count> v1 v2 ..." with shortest round-trip doubles.
+void put(std::ostringstream& os, const std::string& name, const std::vector<double>& v) {
+  os << name << ' ' << v.size();
+  for (double x : v) os << ' ' << format_double(x);
+  os << '\n';
+}
+
+double parse_double(const std::string& tok, const std::string& path) {
+  double v = 0;
+  const auto r = std::from_chars(tok.data(), tok.data() + tok.size(), v);
+  if (r.ec != std::errc() || r.ptr != tok.data() + tok.size())
+    throw Error("checkpoint " + path + ": '" + tok + "' is not a number");
+  return v;
+}
+
+}  // namespace
+
+void write_checkpoint(const std::string& path, const Checkpoint& c, const Model& model) {
+  std::ostringstream os;
+  os << "tendril-checkpoint 1\n";
+  os << "integrator " << c.integrator << '\n';
+  os << "layout " << model.num_nodes() << ' ' << model.num_dofs() << ' ' << c.state.history.size() << '\n';
+  put(os, "t", {c.state.t});
+  put(os, "dt", {c.state.dt});
+  put(os, "x", c.state.x);
+  put(os, "q", c.state.q);
+  put(os, "v", c.state.v);
+  put(os, "a", c.state.a);
+  for (std::size_t i = 0; i < c.state.history.size(); ++i) put(os, "history", c.state.history[i]);
+  for (const auto& [k, v] : c.scalars) put(os, "scalar:" + k, {v});
+  os << "end\n";
+  write_file_atomic(path, os.str());
+}
+
+Checkpoint read_checkpoint(const std::string& path, const Model& model) {
+  std::ifstream in(path);
+  if (!in) throw Error("cannot read checkpoint " + path);
+  std::string line, word;
+  auto fail = [&](const std::string& why) { return Error("checkpoint " + path + ": " + why); };
+  if (!std::getline(in, line) || line != "tendril-checkpoint 1") throw fail("not a tendril checkpoint (version 1)");
+  Checkpoint c;
+  std::size_t histories = 0;
+  bool ended = false;
+  while (std::getline(in, line)) {
+    std::istringstream ls(line);
+    ls >> word;
+    if (word == "end") { ended = true; break; }
+    if (word == "integrator") { ls >> c.integrator; continue; }
+    if (word == "layout") {
+      int nodes = -1, dofs = -1;
+      ls >> nodes >> dofs >> histories;
+      if (nodes != model.num_nodes() || dofs != model.num_dofs())
+        throw fail("written for " + std::to_string(nodes) + " nodes / " + std::to_string(dofs) +
+                   " DOFs, the scene has " + std::to_string(model.num_nodes()) + " / " + std::to_string(model.num_dofs()));
+      continue;
+    }
+    std::size_t count = 0;
+    if (!(ls >> count)) throw fail("damaged line '" + word + "'");
+    std::vector<double> v(count);
+    std::string tok;
+    for (auto& x : v) {
+      if (!(ls >> tok)) throw fail("line '" + word + "' is truncated");
+      x = parse_double(tok, path);
+    }
+    if (word == "t") c.state.t = v.at(0);
+    else if (word == "dt") c.state.dt = v.at(0);
+    else if (word == "x") c.state.x = std::move(v);
+    else if (word == "q") c.state.q = std::move(v);
+    else if (word == "v") c.state.v = std::move(v);
+    else if (word == "a") c.state.a = std::move(v);
+    else if (word == "history") c.state.history.push_back(std::move(v));
+    else if (word.rfind("scalar:", 0) == 0) c.scalars[word.substr(7)] = v.at(0);
+    else throw fail("unknown entry '" + word + "'");
+  }
+  if (!ended) throw fail("truncated (no 'end' line)");
+  const auto n = std::size_t(model.num_nodes()), d = std::size_t(model.num_dofs());
+  if (c.state.x.size() != 3 * n || c.state.q.size() != 4 * n || c.state.v.size() != d || c.state.a.size() != d ||
+      c.state.history.size() != histories)
+    throw fail("array sizes do not match the model");
+  return c;
+}
+
+}  // namespace tendril::dynamics

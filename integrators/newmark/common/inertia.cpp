@@ -1,0 +1,139 @@
+#include "inertia.hpp"
+
+#include <cmath>
+#include <map>
+#include <string>
+
+#include <tendril/error.hpp>
+
+#include "rotation.hpp"
+
+namespace tendril::dynamics {
+namespace {
+
+// Receives one body's local mass blocks and sorts every entry into translational (free
+// equations, upper triangle) or a node's spatial rotational block (all three DOFs, so
+// nodes with constrained rotations still get their whole inertia).
+class MassCollector final : public LocalSink {
+ public:
+  MassCollector(const Model& model, const Body& body, std::map<std::pair<int, int>, double>& trans,
+                std::map<int, Eigen::Matrix3d>& rot)
+      : model_(model), body_(body), trans_(trans), rot_(rot) {
+    request_.energy = false;
+    request_.force = false;
+    request_.tangent = true;
+  }
+  void add(int group, const double*, const double* M) override {
+    if (!M) return;
+    const CouplingList& cl = body_.element->couplings();
+    dofs_.clear();
+    const int* nodes = cl.group(group);
+    for (int a = 0; a < cl.group_size(group); ++a)
+      for (int k = 0; k < model_.node_dofs(nodes[a]); ++k) dofs_.push_back(model_.node_first_dof(nodes[a]) + k);
+    const int m = int(dofs_.size());
+    for (int i = 0; i < m; ++i)
+      for (int j = 0; j < m; ++j) {
+        const double v = M[i * m + j];
+        if (v == 0.0) continue;
+        const int di = dofs_[i], dj = dofs_[j];
+        const int ni = model_.dof_node(di), nj = model_.dof_node(dj);
+        const int li = di - model_.node_first_dof(ni), lj = dj - model_.node_first_dof(nj);
+        const bool ri = li >= 3, rj = lj >= 3;
+        if (!ri && !rj) {
+          const int I = model_.equation(di), J = model_.equation(dj);
+          if (I < 0 || J < 0 || I > J || (I == J && i > j)) continue;  // symmetric: upper once
+          trans_[{I, J}] += v;
+        } else if (ri && rj && ni == nj) {
+          rot_.try_emplace(ni, Eigen::Matrix3d::Zero()).first->second(li - 3, lj - 3) += v;
+        } else {
+          throw Error("body '" + body_.name + "': its mass matrix couples " +
+                      std::string(ri && rj ? "rotations of different nodes" : "rotations with translations") +
+                      "; the dynamic integrators need rotary inertia lumped per node");
+        }
+      }
+  }
+  void add_energy(int, double) override {}
+
+ private:
+  const Model& model_;
+  const Body& body_;
+  std::map<std::pair<int, int>, double>& trans_;
+  std::map<int, Eigen::Matrix3d>& rot_;
+  std::vector<int> dofs_;
+};
+
+}  // namespace
+
+void Inertia::assemble(System& sys) {
+  const Model& model = sys.model();
+  std::map<std::pair<int, int>, double> trans;
+  std::map<int, Eigen::Matrix3d> rot;
+  const StateView view = model.view();
+  for (const Body& b : model.bodies()) {
+    if (!b.element->has_mass()) continue;
+    MassCollector sink(model, b, trans, rot);
+    b.element->mass(view, sink);
+  }
+  entries_.clear();
+  for (const auto& [ij, m] : trans) entries_.push_back({ij.first, ij.second, m});
+  pattern_id_ = 0;
+  rot_.clear();
+  for (const auto& [node, Ms] : rot) {
+    RotationalNode r;
+    r.node = node;
+    r.dof0 = model.node_first_dof(node) + 3;
+    for (int k = 0; k < 3; ++k) r.eq[k] = model.equation(r.dof0 + k);
+    const Eigen::Matrix3d R = rotation_matrix(model.state().q.data() + 4 * node);
+    const Eigen::Matrix3d S = 0.5 * (Ms + Ms.transpose());
+    r.J = R.transpose() * S * R;
+    rot_.push_back(r);
+  }
+}
+
+void Inertia::multiply(const std::vector<double>& x, std::vector<double>& y) const {
+  y.assign(x.size(), 0.0);
+  for (const Entry& e : entries_) {
+    y[e.I] += e.m * x[e.J];
+    if (e.I != e.J) y[e.J] += e.m * x[e.I];
+  }
+}
+
+void Inertia::add_translational(SparseMatrix& A, double c) {
+  if (pattern_id_ != A.pattern_id || pos_.size() != entries_.size()) {
+    pos_.resize(entries_.size());
+    for (std::size_t k = 0; k < entries_.size(); ++k) {
+      pos_[k] = A.find(entries_[k].I, entries_[k].J);
+      if (pos_[k] < 0)
+        throw Error("mass entry (" + std::to_string(entries_[k].I) + ", " + std::to_string(entries_[k].J) +
+                    ") outside the tangent's pattern");
+    }
+    pattern_id_ = A.pattern_id;
+  }
+  for (std::size_t k = 0; k < entries_.size(); ++k) A.value[pos_[k]] += c * entries_[k].m;
+}
+
+void Inertia::add_rotational(SparseMatrix& A, const Model& model, double c) const {
+  for (const RotationalNode& r : rot_) {
+    const Eigen::Matrix3d R = rotation_matrix(model.state().q.data() + 4 * r.node);
+    const Eigen::Matrix3d Ms = R * r.J * R.transpose();
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        const int I = r.eq[i], J = r.eq[j];
+        if (I < 0 || J < 0 || I > J) continue;
+        const int p = A.find(I, J);
+        if (p < 0) throw Error("rotational inertia of node " + std::to_string(r.node) + " outside the tangent's pattern");
+        A.value[p] += c * Ms(i, j);
+      }
+  }
+}
+
+std::vector<double> Inertia::lumped_translational(int n) const {
+  std::vector<double> d(n, 0.0);
+  for (const Entry& e : entries_) {
+    d[e.I] += e.m;
+    if (e.I != e.J) d[e.J] += e.m;
+  }
+  return d;
+}
+
+}  // namespace tendril::dynamics

@@ -1,0 +1,157 @@
+#include "newmark_integrator.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <tendril/error.hpp>
+
+#include "checkpoint.hpp"
+#include "dynamics_run.hpp"
+#include "newmark_step.hpp"
+
+namespace tendril::newmark {
+
+using dynamics::num;
+
+void NewmarkIntegrator::run(Run& run) {
+  System& sys = run.system();
+  Model& model = sys.model();
+  RunStats& stats = run.stats();
+  const dynamics::CommonSettings& c = s_.common;
+  dynamics::Inertia inertia;
+  NewmarkStep stepper(run, s_, inertia);
+  stepper.length_scale = c.length_scale ? *c.length_scale : dynamics::default_length_scale(model);
+
+  double h = *c.dt;
+  const double dt_min = c.dt_min ? *c.dt_min : 1e-6 * h;
+  const double dt_max = c.dt_max ? *c.dt_max : (s_.adaptive ? 100.0 * h : h);
+  int accepted = 0;
+  dynamics::Work work;
+  double damping_mass = c.damping.mass;
+
+  // --- the initial state: fresh (initial velocities, a0 from the equation of motion) or resumed ---
+  if (!c.resume_from.empty()) {
+    const dynamics::Checkpoint cp = dynamics::read_checkpoint(c.resume_from, model);
+    if (cp.integrator != "newmark")
+      throw Error("resume_from " + c.resume_from + ": written by the '" + cp.integrator + "' integrator, not newmark");
+    sys.restore(cp.state);
+    auto get = [&](const char* k) {
+      auto it = cp.scalars.find(k);
+      if (it == cp.scalars.end()) throw Error("resume_from " + c.resume_from + ": no '" + k + "' entry");
+      return it->second;
+    };
+    h = get("h_next");
+    accepted = int(get("steps"));
+    work.external = get("work_external");
+    work.damping = get("work_damping");
+    damping_mass = get("damping_mass");
+    run.log("newmark: resumed from " + c.resume_from + " at t = " + num(model.state().t) + ", step " +
+            std::to_string(accepted));
+    sys.evaluate(true);
+    inertia.assemble(sys);
+  } else {
+    dynamics::apply_initial_velocity(model, c.initial);
+    sys.set_time(model.state().t);
+    sys.evaluate(true);
+    inertia.assemble(sys);
+    if (inertia.empty()) throw Error("newmark: no body has mass (give the elements a density)");
+    if (c.damping.ratio) {
+      const double w1 = c.damping.frequency ? *c.damping.frequency : dynamics::lowest_frequency(run, inertia);
+      damping_mass = 2.0 * *c.damping.ratio * w1;
+      run.log("newmark: damping ratio " + num(*c.damping.ratio) + " at omega1 = " + num(w1) +
+              " rad/s: mass-proportional coefficient " + num(damping_mass) + " 1/s");
+    }
+    stepper.set_damping(damping_mass, c.damping.stiffness);
+    std::string why;
+    if (!stepper.initial_acceleration(why)) run.log("newmark: initial acceleration set to 0: " + why);
+  }
+  stepper.set_damping(damping_mass, c.damping.stiffness);
+
+  const double t0 = model.state().t;
+  dynamics::StopRule stop(c);
+  dynamics::History history;
+  auto energy_row = [&](const StepInfo& info, double err) {
+    history.add(info.step, info.time, info.dt, info.newton_iterations, dynamics::kinetic_energy(model, inertia),
+                sys.energy(), work, err);
+  };
+  auto write_outputs = [&] {
+    if (run.output_dir().empty()) return;
+    if (c.write_checkpoint) {
+      dynamics::Checkpoint cp{"newmark", sys.save(), {}};
+      cp.scalars = {{"h_next", h}, {"steps", double(accepted)}, {"work_external", work.external},
+                    {"work_damping", work.damping}, {"damping_mass", damping_mass}};
+      dynamics::write_checkpoint(run.output_dir() + "/" + c.checkpoint_file, cp, model);
+    }
+    if (c.write_history && !history.empty()) history.write(run.output_dir() + "/dynamics.csv");
+  };
+
+  StepInfo info;
+  info.step = accepted;
+  info.time = model.state().t;
+  info.dt = model.state().dt;
+  std::string reason = stop.reason(run, model.state().t, accepted);
+  info.final = !reason.empty();
+  energy_row(info, 0.0);
+  run.step_accepted(info);
+
+  std::string last_failure;
+  while (reason.empty()) {
+    // Stretch a step by up to 10 % rather than leave a sliver before t_end: on a tiny step the
+    // accelerations du / (beta h^2) are dominated by the round-off of the positions.
+    const double remaining = c.t_end - model.state().t;
+    const double h_try = remaining <= 1.1 * h ? remaining : h;
+    const State before = sys.save();
+    sys.prepare_step();
+    inertia.assemble(sys);  // at t_n: growing bodies gain mass with their length
+    const StepResult r = stepper.solve(before, h_try);
+    const bool too_inaccurate = r.converged && s_.adaptive && r.error > 1.0;
+    if (!r.converged || too_inaccurate) {
+      sys.restore(before);
+      sys.rollback_step();
+      ++stats.rejected_steps;
+      last_failure = r.converged ? "local error " + num(r.error) + " x tolerance" : r.failure;
+      h = r.converged ? h_try * std::clamp(0.9 * std::pow(r.error, -1.0 / 3.0), 0.2, 0.9) : 0.5 * h_try;
+      run.log("newmark: step " + std::to_string(accepted + 1) + " at t = " + num(model.state().t) + " (dt " +
+              num(h_try) + ") rejected: " + last_failure + "; retrying with dt " + num(h));
+      if (h < dt_min) {
+        stats.stop_reason = "dt below dt_min";
+        write_outputs();
+        throw Error("newmark: the time step fell below dt_min = " + num(dt_min) + " at t = " + num(model.state().t) +
+                    " after " + std::to_string(accepted) + " accepted steps; last failure: " + last_failure);
+      }
+      continue;
+    }
+    sys.commit_step();
+    ++accepted;
+    work.external += r.work.external;
+    work.damping += r.work.damping;
+
+    // Next step: the error controller (local error ~ h^3) limited by the Newton effort.
+    if (s_.adaptive) {
+      double f = r.error > 0 ? 0.9 * std::pow(r.error, -1.0 / 3.0) : 2.0;
+      if (r.iterations > s_.desired_iterations) f = std::min(f, std::sqrt(double(s_.desired_iterations) / r.iterations));
+      h = std::clamp(h_try * std::clamp(f, 0.2, 2.0), dt_min, dt_max);
+    } else {
+      h = std::min(2.0 * h, *c.dt);  // back to the fixed dt after a cut (not after the clip to t_end)
+    }
+
+    info.step = accepted;
+    info.time = model.state().t;
+    info.dt = h_try;
+    info.newton_iterations = r.iterations;
+    info.residual_norm = r.residual_norm;
+    reason = stop.reason(run, model.state().t, accepted);
+    info.final = !reason.empty();
+    energy_row(info, r.error);
+    run.step_accepted(info);
+    run.set_progress(info.final ? 1.0 : stop.progress(t0, model.state().t, accepted));
+  }
+  stats.stop_reason = reason;
+  const double T = dynamics::kinetic_energy(model, inertia), U = sys.energy();
+  run.log("newmark: " + reason + " at t = " + num(model.state().t) + "; kinetic " + num(T) + ", internal " + num(U) +
+          ", external work " + num(work.external) + ", damping work " + num(work.damping) + ", balance " +
+          num(T + U + work.damping - work.external));
+  write_outputs();
+}
+
+}  // namespace tendril::newmark

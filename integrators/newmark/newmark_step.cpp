@@ -1,0 +1,292 @@
+#include "newmark_step.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <tendril/error.hpp>
+
+#include "rotation.hpp"
+
+namespace tendril::newmark {
+namespace {
+
+double norm(const std::vector<double>& a) {
+  double s = 0;
+  for (double v : a) s += v * v;
+  return std::sqrt(s);
+}
+double dot(const std::vector<double>& a, const std::vector<double>& b) {
+  double s = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) s += a[i] * b[i];
+  return s;
+}
+Eigen::Vector3d vec(const double* p) { return {p[0], p[1], p[2]}; }
+
+}  // namespace
+
+NewmarkStep::NewmarkStep(Run& run, const NewmarkSettings& s, dynamics::Inertia& inertia)
+    : run_(run), sys_(run.system()), s_(s), inertia_(inertia) {}
+
+std::vector<double> NewmarkStep::free_values(const std::vector<double>& per_dof) const {
+  const Model& m = sys_.model();
+  std::vector<double> f(m.num_equations());
+  for (int e = 0; e < m.num_equations(); ++e) f[e] = per_dof[m.equation_dof(e)];
+  return f;
+}
+
+void NewmarkStep::begin(const State& s0, double h) {
+  const Model& m = sys_.model();
+  s0_ = &s0;
+  h_ = h;
+  std::vector<int> node_inertia(m.num_nodes(), -1);
+  const auto& rn = inertia_.rotational_nodes();
+  for (std::size_t i = 0; i < rn.size(); ++i) node_inertia[rn[i].node] = int(i);
+  rot_.clear();
+  node_rot_.assign(m.num_nodes(), -1);
+  for (int n = 0; n < m.num_nodes(); ++n) {
+    if (m.node_dofs(n) != 6) continue;
+    Rot r;
+    r.node = n;
+    r.dof0 = m.node_first_dof(n) + 3;
+    r.inertia = node_inertia[n];
+    r.R0 = dynamics::rotation_matrix(s0.q.data() + 4 * n);
+    r.W0 = r.R0.transpose() * vec(s0.v.data() + r.dof0);
+    r.A0 = r.R0.transpose() * vec(s0.a.data() + r.dof0);
+    r.W = r.W0;
+    r.A = r.A0;
+    r.Theta.setZero();
+    node_rot_[n] = int(rot_.size());
+    rot_.push_back(r);
+  }
+}
+
+void NewmarkStep::update_kinematics() {
+  const Model& m = sys_.model();
+  State& st = sys_.model().state();
+  const State& s0 = *s0_;
+  const double h = h_, b = s_.beta, g = s_.gamma;
+  for (int n = 0; n < m.num_nodes(); ++n) {
+    const int f = m.node_first_dof(n);
+    for (int k = 0; k < 3; ++k) {
+      const int d = f + k;
+      const double du = st.x[3 * n + k] - s0.x[3 * n + k];
+      const double a = (du - h * s0.v[d] - h * h * (0.5 - b) * s0.a[d]) / (b * h * h);
+      st.a[d] = a;
+      st.v[d] = s0.v[d] + h * ((1 - g) * s0.a[d] + g * a);
+    }
+  }
+  for (Rot& r : rot_) {
+    r.Theta = dynamics::material_step_rotation(s0.q.data() + 4 * r.node, st.q.data() + 4 * r.node);
+    r.A = (r.Theta - h * r.W0 - h * h * (0.5 - b) * r.A0) / (b * h * h);
+    r.W = r.W0 + h * ((1 - g) * r.A0 + g * r.A);
+    const Eigen::Matrix3d R = dynamics::rotation_matrix(st.q.data() + 4 * r.node);
+    const Eigen::Vector3d w = R * r.W, al = R * r.A;
+    for (int k = 0; k < 3; ++k) st.v[r.dof0 + k] = w[k], st.a[r.dof0 + k] = al[k];
+  }
+}
+
+void NewmarkStep::damping_force(const std::vector<double>& v_free, bool end_of_step, std::vector<double>& f) const {
+  f.assign(v_free.size(), 0.0);
+  if (c_mass_ > 0) {
+    inertia_.multiply(v_free, f);
+    for (double& x : f) x *= c_mass_;
+    const Model& m = sys_.model();
+    const auto& rn = inertia_.rotational_nodes();
+    for (const Rot& r : rot_) {
+      if (r.inertia < 0) continue;
+      const Eigen::Matrix3d R = end_of_step ? dynamics::rotation_matrix(m.state().q.data() + 4 * r.node) : r.R0;
+      const Eigen::Vector3d mom = c_mass_ * R * (rn[r.inertia].J * (end_of_step ? r.W : r.W0));
+      for (int k = 0; k < 3; ++k)
+        if (rn[r.inertia].eq[k] >= 0) f[rn[r.inertia].eq[k]] += mom[k];
+    }
+  }
+  if (c_stiff_ > 0 && CK_.n == int(v_free.size())) {
+    std::vector<double> Kv(v_free.size());
+    CK_.multiply(v_free.data(), Kv.data());
+    for (std::size_t i = 0; i < f.size(); ++i) f[i] += c_stiff_ * Kv[i];
+  }
+}
+
+void NewmarkStep::residual(std::vector<double>& r, double& scale) {
+  const Model& m = sys_.model();
+  r = sys_.residual();
+  const std::vector<double> a = free_values(m.state().a), v = free_values(m.state().v);
+  std::vector<double> Ma, fd;
+  inertia_.multiply(a, Ma);
+  damping_force(v, true, fd);
+  const auto& rn = inertia_.rotational_nodes();
+  for (const Rot& rt : rot_) {
+    if (rt.inertia < 0) continue;
+    const Eigen::Matrix3d& J = rn[rt.inertia].J;
+    const Eigen::Matrix3d R = dynamics::rotation_matrix(m.state().q.data() + 4 * rt.node);
+    const Eigen::Vector3d mom = R * (J * rt.A + rt.W.cross(J * rt.W));
+    for (int k = 0; k < 3; ++k)
+      if (rn[rt.inertia].eq[k] >= 0) Ma[rn[rt.inertia].eq[k]] += mom[k];
+  }
+  for (std::size_t i = 0; i < r.size(); ++i) r[i] -= Ma[i] + fd[i];
+  scale = std::max({norm(sys_.external_force()), norm(sys_.internal_force_all_dofs()), norm(Ma)});
+}
+
+bool NewmarkStep::factorize(std::string& why) {
+  const SparseMatrix& K = sys_.tangent();
+  SparseMatrix& S = sys_.scratch_matrix();
+  if (S.pattern_id != K.pattern_id) S = K;
+  S.value = K.value;
+  const double h = h_, b = s_.beta, g = s_.gamma;
+  if (c_stiff_ > 0) {
+    if (CK_.pattern_id != K.pattern_id) CK_ = K;  // the pattern changed within the step
+    for (std::size_t i = 0; i < S.value.size(); ++i) S.value[i] += c_stiff_ * g / (b * h) * CK_.value[i];
+  }
+  // Inertia and mass-proportional damping: d a / d u = 1/(beta h^2), d v / d u = gamma/(beta h).
+  // For rotations this is the symmetric leading part of the linearization (the gyroscopic
+  // and dexp terms are O(h) relative to it and left to the Newton iterations).
+  const double cm = 1.0 / (b * h * h) + c_mass_ * g / (b * h);
+  inertia_.add_translational(S, cm);
+  inertia_.add_rotational(S, sys_.model(), cm);
+  const FactorResult f = sys_.factorize(S);
+  ++run_.stats().factorizations;
+  if (!f.ok) why = "effective tangent not positive definite (column " + std::to_string(f.failed_column) + "): " + f.message;
+  return f.ok;
+}
+
+double NewmarkStep::roundoff_floor() const {
+  const Model& m = sys_.model();
+  double x2 = 0;
+  for (int e = 0; e < m.num_equations(); ++e) {
+    const int d = m.equation_dof(e);
+    const int node = m.dof_node(d), local = d - m.node_first_dof(node);
+    const double x = local < 3 ? m.state().x[3 * node + local] : 1.0;  // rotations: O(1) rad
+    x2 += x * x;
+  }
+  return 1e3 * std::numeric_limits<double>::epsilon() * std::sqrt(x2);
+}
+
+StepResult NewmarkStep::solve(const State& s0, double h) {
+  StepResult res;
+  Model& m = sys_.model();
+  const int n = m.num_equations();
+  begin(s0, h);
+  const std::vector<double> f_ext0 = sys_.external_force();
+  const std::vector<double> v0 = free_values(s0.v);
+
+  // --- predictor: a1 = a0 (u1 = u0 + h v0 + h^2/2 a0; Theta = h Omega0 + h^2/2 A0) ---
+  sys_.set_time(s0.t + h);
+  m.state().dt = h;
+  std::vector<double> dq(n, 0.0);
+  for (int e = 0; e < n; ++e) {
+    const int d = m.equation_dof(e);
+    if (d - m.node_first_dof(m.dof_node(d)) < 3) dq[e] = h * s0.v[d] + 0.5 * h * h * s0.a[d];
+  }
+  for (const Rot& r : rot_) {
+    const Eigen::Vector3d theta = r.R0 * (h * r.W0 + 0.5 * h * h * r.A0);  // spatial: exp(R0 Th) R0 = R0 exp(Th)
+    for (int k = 0; k < 3; ++k) {
+      const int e = m.equation(r.dof0 + k);
+      if (e >= 0) dq[e] = theta[k];
+    }
+  }
+  sys_.apply_increment(dq);
+  std::vector<double> total = dq;  // the step's increment so far
+
+  // --- Newton corrector ---
+  std::vector<double> r, d;
+  double last_correction = 0.0;
+  for (int k = 0;; ++k) {
+    update_kinematics();
+    try {
+      sys_.evaluate(!s_.modified_newton || k == 0);
+    } catch (const Error& e) {
+      res.failure = e.what();
+      return res;
+    }
+    if (k == 0 && c_stiff_ > 0) CK_ = sys_.tangent();
+    double scale = 0;
+    residual(r, scale);
+    res.residual_norm = norm(r);
+    if (!std::isfinite(res.residual_norm)) {
+      res.failure = "residual is not finite";
+      return res;
+    }
+    const bool residual_ok = res.residual_norm <= s_.tolerance * scale;
+    // The correction test has a round-off floor: once corrections are a few ulps of the
+    // positions, the residual (~ ulp(x) / (beta h^2) M) cannot fall further.
+    const bool increment_ok =
+        k > 0 && (last_correction <= s_.increment_tolerance * norm(total) || last_correction <= roundoff_floor());
+    if (residual_ok || increment_ok) break;
+    if (k == s_.max_iterations) {
+      res.failure = "no convergence in " + std::to_string(k) + " Newton iterations (residual " +
+                    dynamics::num(res.residual_norm) + ", force scale " + dynamics::num(scale) + ")";
+      return res;
+    }
+    if ((!s_.modified_newton || k == 0) && n > 0 && !factorize(res.failure)) return res;
+    if (n > 0) sys_.solve(r, d);
+    sys_.apply_increment(d);
+    for (int e = 0; e < n; ++e) total[e] += d[e];
+    last_correction = norm(d);
+    res.iterations = k + 1;
+    ++run_.stats().newton_iterations;
+  }
+  res.converged = true;
+
+  // --- local error (Zienkiewicz & Xie 1991): e = h^2 (beta - 1/6) (a1 - a0) ---
+  const double c = std::abs(s_.beta - 1.0 / 6.0) * h * h;
+  double err = 0;
+  const State& st = m.state();
+  for (int e = 0; e < n; ++e) {
+    const int dof = m.equation_dof(e);
+    if (dof - m.node_first_dof(m.dof_node(dof)) < 3) err = std::max(err, c * std::abs(st.a[dof] - s0.a[dof]) / length_scale);
+  }
+  for (const Rot& rt : rot_) {
+    bool free = false;
+    for (int k = 0; k < 3; ++k) free = free || m.equation(rt.dof0 + k) >= 0;
+    if (free) err = std::max(err, c * (rt.A - rt.A0).lpNorm<Eigen::Infinity>());
+  }
+  res.error = err / s_.error_tolerance;
+
+  // --- work of external and damping forces over the step (trapezoidal rule on the increment) ---
+  const std::vector<double>& f_ext1 = sys_.external_force();
+  std::vector<double> fd0, fd1;
+  damping_force(v0, false, fd0);
+  damping_force(free_values(st.v), true, fd1);
+  for (int e = 0; e < n; ++e) {
+    res.work.external += total[e] * 0.5 * (f_ext0[e] + f_ext1[e]);
+    res.work.damping += total[e] * 0.5 * (fd0[e] + fd1[e]);
+  }
+  return res;
+}
+
+bool NewmarkStep::initial_acceleration(std::string& why) {
+  Model& m = sys_.model();
+  const int n = m.num_equations();
+  begin(m.state(), 1.0);
+  if (c_stiff_ > 0) CK_ = sys_.tangent();
+  std::vector<double> r = sys_.residual(), fd;
+  damping_force(free_values(m.state().v), true, fd);
+  const auto& rn = inertia_.rotational_nodes();
+  for (const Rot& rt : rot_) {
+    if (rt.inertia < 0) continue;
+    const Eigen::Matrix3d& J = rn[rt.inertia].J;
+    const Eigen::Vector3d gyro = rt.R0 * rt.W0.cross(J * rt.W0);
+    for (int k = 0; k < 3; ++k)
+      if (rn[rt.inertia].eq[k] >= 0) r[rn[rt.inertia].eq[k]] -= gyro[k];
+  }
+  for (int e = 0; e < n; ++e) r[e] -= fd[e];
+  SparseMatrix& M = sys_.scratch_matrix();
+  if (M.pattern_id != sys_.tangent().pattern_id) M = sys_.tangent();
+  M.set_zero();
+  inertia_.add_translational(M, 1.0);
+  inertia_.add_rotational(M, m, 1.0);
+  if (n == 0) return true;
+  const FactorResult f = sys_.factorize(M);
+  ++run_.stats().factorizations;
+  if (!f.ok) {
+    why = "the mass matrix is not positive definite (column " + std::to_string(f.failed_column) + ")";
+    return false;
+  }
+  std::vector<double> a;
+  sys_.solve(r, a);
+  for (int e = 0; e < n; ++e) m.state().a[m.equation_dof(e)] = a[e];
+  return true;
+}
+
+}  // namespace tendril::newmark

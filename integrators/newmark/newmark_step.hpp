@@ -1,0 +1,77 @@
+#pragma once
+// One implicit Newmark step from a converged state n to t_n + h: predictor, Newton
+// corrector on the dynamic residual, the local error estimate and the step's work.
+//
+// Translations: the classical Newmark relations (Newmark 1959)
+//   a1 = (u1 - u0 - h v0 - h^2 (1/2 - beta) a0) / (beta h^2),  v1 = v0 + h ((1 - gamma) a0 + gamma a1).
+// Rotations: the same relations on the material (convected) quantities of Simo & Vu-Quoc
+// (1988, Box 1): Theta = log(R0^T R1), Omega = R^T omega, A = R^T alpha, so that
+//   Theta = h Omega0 + h^2 ((1/2 - beta) A0 + beta A1),  Omega1 = Omega0 + h ((1 - gamma) A0 + gamma A1),
+// with the inertia moment R1 (J A1 + Omega1 x J Omega1). State stores spatial omega = R Omega
+// and alpha = R A (the kernel's convention for rotational velocities).
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+#include <tendril/run.hpp>
+
+#include "dynamics_run.hpp"
+#include "inertia.hpp"
+#include "newmark_settings.hpp"
+
+namespace tendril::newmark {
+
+struct StepResult {
+  bool converged = false;
+  int iterations = 0;
+  double residual_norm = 0.0;
+  double error = 0.0;  // local error estimate / tolerance (<= 1: acceptable)
+  dynamics::Work work; // work of this step
+  std::string failure;
+};
+
+class NewmarkStep {
+ public:
+  NewmarkStep(Run& run, const NewmarkSettings& s, dynamics::Inertia& inertia);
+
+  // Rayleigh coefficients in use (damping.ratio resolved by the caller).
+  void set_damping(double mass_coefficient, double stiffness_coefficient) { c_mass_ = mass_coefficient, c_stiff_ = stiffness_coefficient; }
+  double length_scale = 1.0;
+
+  // Solves the step from `s0` (the model must be at s0, prepared, inertia assembled at s0).
+  // On failure the model is left where Newton stopped; the caller restores s0.
+  StepResult solve(const State& s0, double h);
+
+  // a0 from M a0 = f_ext - g - C v0 - gyroscopic moments at the current (evaluated) state.
+  // False (and a = 0 kept) when the mass matrix is not positive definite.
+  bool initial_acceleration(std::string& why);
+
+ private:
+  struct Rot {  // a 6-DOF node during the step
+    int node = -1, dof0 = -1, inertia = -1;  // index into inertia.rotational_nodes() or -1
+    Eigen::Matrix3d R0;
+    Eigen::Vector3d W0, A0, W, A, Theta;     // material angular velocity/acceleration, step rotation
+  };
+  void begin(const State& s0, double h);
+  void update_kinematics();
+  // f_ext - g - inertia - damping over the free equations; also the force scale.
+  void residual(std::vector<double>& r, double& scale);
+  void damping_force(const std::vector<double>& v_free, bool end_of_step, std::vector<double>& f) const;
+  bool factorize(std::string& why);
+  double roundoff_floor() const;  // size of a correction that only moves positions by round-off
+  std::vector<double> free_values(const std::vector<double>& per_dof) const;
+
+  Run& run_;
+  System& sys_;
+  const NewmarkSettings& s_;
+  dynamics::Inertia& inertia_;
+  double c_mass_ = 0.0, c_stiff_ = 0.0;
+  // step data
+  const State* s0_ = nullptr;
+  double h_ = 0.0;
+  std::vector<Rot> rot_;
+  SparseMatrix CK_;  // stiffness-proportional damping: the tangent at the step's predictor
+  std::vector<int> node_rot_;  // node -> index into rot_, or -1
+};
+
+}  // namespace tendril::newmark
