@@ -6,6 +6,7 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 add_library(loop_shell_math STATIC
   loop_basis.cpp
   subdivision_surface.cpp
+  boundary_ghosts.cpp
   kirchhoff_love.cpp
   meshes.cpp
   quadrature.cpp)

@@ -8,6 +8,7 @@
 
 #include <tendril/error.hpp>
 
+#include "boundary_ghosts.hpp"
 #include "loop_basis.hpp"
 #include "quadrature.hpp"
 
@@ -24,9 +25,9 @@ ControlNet control_net(const Mesh& m) {
   return net;
 }
 
-// Triangles whose three vertices have closed fans carry energy; the others (the outermost
-// row of an open mesh) only supply control points. (Boundaries with ghost vertices are the
-// alternative for prescribed edge conditions.)
+// Real triangles whose three vertices have closed fans carry energy. With boundary ghosts
+// that is every real triangle; without, the outermost row of an open mesh only supplies
+// control points (meshes with explicit ghost rows).
 std::vector<int> interior_triangles(const ControlNet& net) {
   const int nv = net.num_vertices();
   std::vector<int> out_count(nv, 0), in_count(nv, 0);
@@ -47,7 +48,8 @@ std::vector<int> interior_triangles(const ControlNet& net) {
   std::vector<int> el;
   for (int t = 0; t < int(net.triangles.size()); ++t) {
     const auto& tri = net.triangles[t];
-    if (closed[tri[0]] && closed[tri[1]] && closed[tri[2]]) el.push_back(t);
+    const bool real = tri[0] < net.num_real && tri[1] < net.num_real && tri[2] < net.num_real;
+    if (real && closed[tri[0]] && closed[tri[1]] && closed[tri[2]]) el.push_back(t);
   }
   return el;
 }
@@ -61,6 +63,7 @@ LoopShellElement::LoopShellElement(const ElementArgs& args, ShellProperties prop
     throw Error("loop_shell body '" + args.body_name + "': cells must be triangles, the mesh has " +
                 std::to_string(m.nodes_per_cell) + " nodes per cell");
   ControlNet net = control_net(m);
+  if (props_.boundary_ghosts) add_boundary_ghosts(net);
   std::vector<int> elements = interior_triangles(net);
   if (elements.empty())
     throw Error("loop_shell body '" + args.body_name + "': no triangle has a complete one-ring");
@@ -353,8 +356,21 @@ OutputGeometry LoopShellElement::output(const StateView& state) const {
   out.vtk_cell_type = 5;
   out.nodes_per_cell = 3;
   const ControlNet& net = surface_->net();
-  std::vector<std::vector<int>> ring(m.num_nodes());
-  std::vector<int> tri_count(m.num_nodes(), 0);
+  const int nv = net.num_vertices();
+  // Positions of real and ghost vertices.
+  std::vector<std::array<double, 3>> P(nv);
+  for (int i = 0; i < net.num_real; ++i) {
+    const double* x = state.pos(first_node() + i);
+    P[i] = {x[0], x[1], x[2]};
+  }
+  for (int g = 0; g < int(net.ghosts.size()); ++g) {
+    std::array<double, 3> p{0, 0, 0};
+    for (auto& [r, w] : net.ghosts[g])
+      for (int k = 0; k < 3; ++k) p[k] += w * P[r][k];
+    P[net.num_real + g] = p;
+  }
+  std::vector<std::vector<int>> ring(nv);
+  std::vector<int> tri_count(nv, 0);
   for (const auto& t : net.triangles)
     for (int k = 0; k < 3; ++k) {
       ++tri_count[t[k]];
@@ -364,17 +380,14 @@ OutputGeometry LoopShellElement::output(const StateView& state) const {
       }
     }
   for (int i = 0; i < m.num_nodes(); ++i) {
-    const double* x0 = state.pos(first_node() + i);
-    std::array<double, 3> p{x0[0], x0[1], x0[2]};
-    const int nv = int(ring[i].size());
-    if (nv == tri_count[i] && nv >= 3) {  // interior vertex: limit position
-      const double c = 3.0 / 8.0 + 0.25 * std::cos(2 * M_PI / nv);
-      const double beta = (5.0 / 8.0 - c * c) / nv, chi = 1.0 / (3.0 / (8.0 * beta) + nv);
-      for (int k = 0; k < 3; ++k) p[k] *= 1 - nv * chi;
-      for (int o : ring[i]) {
-        const double* xo = state.pos(first_node() + o);
-        for (int k = 0; k < 3; ++k) p[k] += chi * xo[k];
-      }
+    std::array<double, 3> p = P[i];
+    const int nr = int(ring[i].size());
+    if (nr == tri_count[i] && nr >= 3) {  // closed fan: Loop's limit position
+      const double c = 3.0 / 8.0 + 0.25 * std::cos(2 * M_PI / nr);
+      const double beta = (5.0 / 8.0 - c * c) / nr, chi = 1.0 / (3.0 / (8.0 * beta) + nr);
+      for (int k = 0; k < 3; ++k) p[k] *= 1 - nr * chi;
+      for (int o : ring[i])
+        for (int k = 0; k < 3; ++k) p[k] += chi * P[o][k];
     }
     out.points.push_back(p);
   }

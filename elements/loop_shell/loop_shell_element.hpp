@@ -19,6 +19,7 @@ struct ShellProperties {
   double youngs_modulus = 0, poisson = 0.3, thickness = 0, density = 0;
   int quadrature = 3;
   bool consistent_mass = false;
+  bool boundary_ghosts = true;       // extrapolated ghosts beyond open edges (boundary_ghosts.hpp)
   TimeFunctionPtr pressure;          // follower pressure p(t), potential -p V
   TimeFunctionPtr reference_scale;   // isotropic reference scale s(t)
   std::array<double, 3> body_force{0, 0, 0};  // dead load per reference area (N/m^2)

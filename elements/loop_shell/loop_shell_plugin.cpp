@@ -26,6 +26,11 @@ Schema shell_schema() {
       .at_least(1)
       .at_most(6);
   s.string("mass", "mass matrix: lumped (row sums) or consistent").defaults(std::string("lumped")).one_of({"lumped", "consistent"});
+  s.string("edges", "open edges: 'ghosts' adds extrapolated ghost vertices so every triangle "
+           "carries energy (hold edge nodes: simply supported; edge + first row: clamped); 'none' "
+           "leaves the outermost triangles as control points only (meshes with explicit ghost rows)")
+      .defaults(std::string("ghosts"))
+      .one_of({"ghosts", "none"});
   s.time_function("pressure", "Pa",
                   "follower pressure p(t) on the limit surface, potential -p V (positive inflates a "
                   "closed outward-oriented surface)")
@@ -52,6 +57,7 @@ std::unique_ptr<Element> make_shell(const ElementArgs& args) {
   if (props.quadrature != 1 && props.quadrature != 3 && props.quadrature != 6)
     throw InputError(p.where("quadrature"), "must be 1, 3 or 6");
   props.consistent_mass = p.string("mass") == "consistent";
+  props.boundary_ghosts = p.string("edges") == "ghosts";
   props.pressure = p.time_function("pressure");
   props.reference_scale = p.time_function("reference_scale");
   const auto& b = p.reals("body_force");
@@ -91,8 +97,8 @@ Schema lattice_schema(bool cylinder) {
   s.add("elements", ParamType::IntegerList, "-", cylinder ? "cells [along the axis, around]" : "cells [nx, ny]")
       .required()
       .size(2);
-  s.integer("ghost_layers", "node rows beyond every edge that only supply control points (0 or 1)")
-      .defaults(std::int64_t{1})
+  s.integer("ghost_layers", "node rows beyond every edge as real nodes (use with the shell's edges: none); 0 for the shell's extrapolated ghosts")
+      .defaults(std::int64_t{0})
       .at_least(0)
       .at_most(2);
   return s;

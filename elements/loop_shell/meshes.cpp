@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <map>
+#include <vector>
 #include <stdexcept>
 
 #include <Eigen/Dense>
@@ -84,17 +85,36 @@ namespace {
 template <class Position>
 Mesh lattice(int nx, int ny, int g, Position pos, const std::string& description) {
   if (nx < 1 || ny < 1 || g < 0) throw std::invalid_argument("lattice mesh needs nx, ny >= 1 and ghost_layers >= 0");
-  Mesh m;
-  m.nodes_per_cell = 3;
+  // Ghost triangles that touch no real node would only add nodes without stiffness: drop
+  // them, and the nodes they alone use, and number the rest in lattice order.
   const int rows = ny + 1 + 2 * g;
-  for (int i = -g; i <= nx + g; ++i)
-    for (int j = -g; j <= ny + g; ++j) m.nodes.push_back(pos(i, j));
   auto id = [&](int i, int j) { return (i + g) * rows + (j + g); };
+  auto real = [&](int i, int j) { return i >= 0 && i <= nx && j >= 0 && j <= ny; };
+  std::vector<std::array<std::array<int, 2>, 3>> tris;
   for (int i = -g; i < nx + g; ++i)
     for (int j = -g; j < ny + g; ++j) {
-      for (int v : {id(i, j), id(i + 1, j), id(i, j + 1)}) m.cells.push_back(v);
-      for (int v : {id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)}) m.cells.push_back(v);
+      tris.push_back({{{i, j}, {i + 1, j}, {i, j + 1}}});
+      tris.push_back({{{i + 1, j}, {i + 1, j + 1}, {i, j + 1}}});
     }
+  std::vector<int> number((nx + 1 + 2 * g) * rows, -1);
+  Mesh m;
+  m.nodes_per_cell = 3;
+  std::vector<int> cells;
+  for (const auto& t : tris) {
+    if (!real(t[0][0], t[0][1]) && !real(t[1][0], t[1][1]) && !real(t[2][0], t[2][1])) continue;
+    for (const auto& v : t) {
+      number[id(v[0], v[1])] = 0;
+      cells.push_back(id(v[0], v[1]));
+    }
+  }
+  int next = 0;
+  for (int i = -g; i <= nx + g; ++i)
+    for (int j = -g; j <= ny + g; ++j)
+      if (number[id(i, j)] == 0) {
+        number[id(i, j)] = next++;
+        m.nodes.push_back(pos(i, j));
+      }
+  for (int c : cells) m.cells.push_back(number[c]);
   m.description = description;
   return m;
 }

@@ -19,7 +19,8 @@ Mesh icosphere(double radius, int level, const std::array<double, 3>& center = {
 // the triangles that touch them only supply control points (Cirak & Ortiz 2001 ghost
 // vertices), so the energy lives exactly on the nominal surface. Clamped edges fix the edge
 // row and the ghost row; simply supported edges fix only the edge row.
-// Node (i, j), i in [-g, nx + g], is number (i + g) * (ny + 1 + 2g) + (j + g).
+// Nodes are numbered in lattice order (i outer, j inner), skipping the ghost corner nodes
+// that no element needs.
 Mesh rectangle(double lx, double ly, int nx, int ny, int ghost_layers,
                const std::array<double, 3>& origin = {0, 0, 0});
 // Part of a cylinder of radius R around the x axis: x in [0, length], angle theta in
