@@ -1,0 +1,157 @@
+// Step control: rejected steps (local error, failed factorization, divergent Newton) restore
+// the state exactly, dt_min stops the run with a clear message, stop conditions, and a run
+// resumed from a checkpoint continues to the bit.
+#include <cmath>
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <tendril/error.hpp>
+
+#include "dynamics_harness.hpp"
+
+namespace {
+
+using tendril::dyntest::Scene;
+using tendril::dyntest::test_dir;
+std::string str(double v) { return tendril::format_double(v); }
+
+// The precessing rod of rotation_test.cpp: rotations, velocities and accelerations all change.
+std::string rod(const std::string& integrator) {
+  return R"(
+bodies:
+  - name: rod
+    element: reissner_beam
+    mesh: {generator: line, start: [-0.5, 0, 0], end: [0.5, 0, 0], elements: 4}
+    section: {type: general, EA: 1.0e4, EI1: 100, EI2: 100, GJ: 100, kGA: 1.0e4, rhoA: 1.0, rhoI: 0.02}
+integrator: {type: newmark, initial: {angular_velocity: [3, 0, 6.283185307179586]}, )" + integrator + "}\n";
+}
+
+void expect_same_state(const tendril::State& a, const tendril::State& b) {
+  EXPECT_EQ(a.t, b.t);
+  EXPECT_EQ(a.x, b.x);
+  EXPECT_EQ(a.q, b.q);
+  EXPECT_EQ(a.v, b.v);
+  EXPECT_EQ(a.a, b.a);
+}
+
+TEST(NewmarkStepControl, RejectedStepLeavesNoTrace) {
+  // dt = 0.1 is far too coarse for error_tolerance 1e-5: the first attempt is rejected and
+  // retried with a smaller dt h1. A run that starts directly with h1 must then produce the
+  // same trajectory to the bit, which it can only if the rejection restored x, q, v, a.
+  const std::string common = "error_tolerance: 1.0e-5, dt_min: 1.0e-6, dt_max: 0.1, max_steps: 15, t_end: 10";
+  Scene a(rod("dt: 0.1, " + common));
+  auto run_a = a.run(test_dir("reject_a"));
+  ASSERT_GE(run_a->stats().rejected_steps, 1);
+  ASSERT_GE(run_a->steps.size(), 2u);
+  const double h1 = run_a->steps[1].dt;
+  ASSERT_LT(h1, 0.1);
+
+  Scene b(rod("dt: " + str(h1) + ", " + common));
+  auto run_b = b.run(test_dir("reject_b"));
+  int first_step_rejections = 0;
+  for (const auto& l : run_a->log_lines) first_step_rejections += l.find("step 1 at") != std::string::npos;
+  ASSERT_GE(first_step_rejections, 1);
+  EXPECT_EQ(run_b->stats().rejected_steps, run_a->stats().rejected_steps - first_step_rejections);
+  ASSERT_EQ(run_a->steps.size(), run_b->steps.size());
+  for (std::size_t i = 0; i < run_a->steps.size(); ++i) EXPECT_EQ(run_a->steps[i].dt, run_b->steps[i].dt) << i;
+  expect_same_state(a.model().state(), b.model().state());
+}
+
+TEST(NewmarkStepControl, DivergentNewtonIsRejectedAndDtMinStopsTheRun) {
+  // One Newton iteration can never converge on this nonlinear problem: every attempt is
+  // rejected and halved until dt falls below dt_min.
+  Scene s(rod("dt: 0.01, dt_min: 0.001, max_iterations: 1, tolerance: 1.0e-12, increment_tolerance: 0"));
+  tendril::dyntest::ProbeRun run(s.model(), test_dir("dt_min"), {});
+  try {
+    s.scene->integrator->run(run);
+    FAIL() << "expected the run to stop below dt_min";
+  } catch (const tendril::Error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("dt_min"), std::string::npos) << what;
+    EXPECT_NE(what.find("no convergence"), std::string::npos) << what;
+  }
+  EXPECT_EQ(run.stats().rejected_steps, 4);  // 0.005, 0.0025, 0.00125, 0.000625 < dt_min
+  EXPECT_EQ(run.stats().stop_reason, "dt below dt_min");
+  EXPECT_EQ(s.model().state().t, 0.0);  // back at the last accepted state
+}
+
+TEST(NewmarkStepControl, IndefiniteEffectiveTangentIsARejectedStep) {
+  // Two bars squeezed between fixed ends by growth l = 1.2: compressed, so the transverse
+  // stiffness of the middle node is N/L < 0. With a large dt, K + M/(beta h^2) is indefinite
+  // and Cholesky fails; the step must be retried smaller (until M/(beta h^2) wins), not crash.
+  Scene s(R"(
+bodies:
+  - name: pair
+    element: truss
+    mesh: {generator: explicit, nodes: [[0, 0, 0], [1, 0, 0], [2, 0, 0]], cells: [[0, 1], [1, 2]]}
+    material: {E: 100, density: 1.0}
+    section: {A: 1.0}
+    growth: 1.2
+    boundary:
+      - {nodes: [0, 2], fix: all}
+      - {nodes: [1], fix: [uz]}
+integrator: {type: newmark, dt: 10, t_end: 20, adaptive: false, initial: {velocity: [0, 1.0e-6, 0]}}
+)");
+  auto run = s.run(test_dir("indefinite"));
+  EXPECT_GE(run->stats().rejected_steps, 1);
+  bool logged = false;
+  for (const auto& l : run->log_lines) logged = logged || l.find("not positive definite") != std::string::npos;
+  EXPECT_TRUE(logged);
+  EXPECT_NEAR(s.model().state().t, 20.0, 1e-12);
+}
+
+TEST(NewmarkStepControl, StopWhenATimeFunctionReachesAValue) {
+  Scene s(rod("dt: 0.01, adaptive: false, stop_when: {function: {type: linear, value0: 1, slope: 2}, reaches: 1.5}"));
+  auto run = s.run(test_dir("stop_when"));
+  // 1 + 2 t >= 1.5 first at t = 0.25, i.e. after 25 steps of 0.01 (up to round-off in t).
+  EXPECT_EQ(run->stats().stop_reason, "stop_when reached");
+  EXPECT_NEAR(s.model().state().t, 0.25, 0.0100001);
+  EXPECT_GE(1 + 2 * s.model().state().t, 1.5);
+  EXPECT_LT(1 + 2 * (s.model().state().t - 0.01), 1.5);
+}
+
+TEST(NewmarkStepControl, ResumedRunContinuesToTheBit) {
+  // Adaptive steps, so the step size carried in the checkpoint matters too.
+  const std::string common = "dt: 0.01, error_tolerance: 1.0e-4, max_steps: 40, t_end: 10";
+  Scene a(rod(common));
+  auto run_a = a.run(test_dir("resume_whole"));
+  ASSERT_EQ(run_a->stats().stop_reason, "max_steps reached");
+
+  // Interrupted by a stop request after 17 steps (checkpoint written at the stop) ...
+  Scene b(rod(common));
+  auto run_b = b.run(test_dir("resume_first"), {}, 17);
+  ASSERT_EQ(run_b->stats().stop_reason, "stopped on request");
+  const std::string cp = test_dir("resume_first") + "/checkpoint.txt";
+  ASSERT_TRUE(std::filesystem::exists(cp));
+
+  // ... and resumed up to the same step count.
+  Scene c(rod(common + ", resume_from: " + cp));
+  auto run_c = c.run(test_dir("resume_second"));
+  EXPECT_EQ(run_c->stats().stop_reason, "max_steps reached");
+  EXPECT_EQ(run_c->steps.back().step, 40);
+  expect_same_state(a.model().state(), c.model().state());
+  ASSERT_GE(run_a->steps.size(), 41u);
+  EXPECT_EQ(run_a->steps[40].dt, run_c->steps.back().dt);
+}
+
+TEST(NewmarkStepControl, ResumeChecksTheCheckpointAgainstTheScene) {
+  Scene a(rod("dt: 0.01, max_steps: 2"));
+  a.run(test_dir("resume_mismatch"));
+  const std::string cp = test_dir("resume_mismatch") + "/checkpoint.txt";
+  Scene b(R"(
+bodies:
+  - name: rod
+    element: reissner_beam
+    mesh: {generator: line, start: [-0.5, 0, 0], end: [0.5, 0, 0], elements: 3}
+    section: {type: general, EA: 1.0e4, EI1: 100, EI2: 100, GJ: 100, rhoA: 1.0, rhoI: 0.02}
+integrator: {type: newmark, dt: 0.01, resume_from: )" + cp + "}\n");
+  try {
+    b.run(test_dir("resume_mismatch_b"));
+    FAIL() << "expected a layout mismatch";
+  } catch (const tendril::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("nodes"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
