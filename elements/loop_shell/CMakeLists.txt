@@ -17,5 +17,5 @@ target_link_libraries(loop_shell_math PUBLIC Eigen3::Eigen)
 tendril_add_plugin(loop_shell
   SOURCES loop_shell_plugin.cpp loop_shell_element.cpp
   TYPES "element loop_shell" "mesh_generator icosphere" "mesh_generator rectangle"
-        "mesh_generator cylinder_patch"
+        "mesh_generator cylinder_patch" "mesh_generator obj_triangles"
   LIBRARIES loop_shell_math OpenMP::OpenMP_CXX)

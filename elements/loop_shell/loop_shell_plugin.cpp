@@ -120,7 +120,29 @@ Mesh make_cylinder_patch(const Params& p, const std::string&) {
                         int(n[1]), int(p.integer("ghost_layers")));
 }
 
+Schema obj_schema() {
+  Schema s;
+  s.string("file", "Wavefront OBJ file with the triangles (relative to the scene's folder)").required();
+  s.real("scale", "-", "factor applied to the coordinates").defaults(1.0).positive();
+  return s;
+}
+
+Mesh make_obj(const Params& p, const std::string& scene_dir) {
+  std::string file = p.string("file");
+  if (!file.empty() && file[0] != '/' && !scene_dir.empty()) file = scene_dir + "/" + file;
+  Mesh m;
+  try {
+    m = read_obj(file);
+  } catch (const std::exception& e) {
+    throw InputError(p.where("file"), e.what());
+  }
+  for (auto& x : m.nodes)
+    for (double& c : x) c *= p.real("scale");
+  return m;
+}
+
 void register_types(Registry& r) {
+  r.add_mesh_generator("obj_triangles", "triangle mesh read from a Wavefront OBJ file", obj_schema(), make_obj);
   r.add_mesh_generator("rectangle", "flat three-direction lattice in the xy-plane, with ghost rows",
                        lattice_schema(false), make_rectangle);
   r.add_mesh_generator("cylinder_patch", "part of a cylinder around the x axis, with ghost rows",

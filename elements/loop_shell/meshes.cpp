@@ -1,6 +1,8 @@
 #include "meshes.hpp"
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <map>
 #include <vector>
 #include <stdexcept>
@@ -138,6 +140,42 @@ Mesh cylinder_patch(double radius, double length, double opening, int nx, int nt
                  },
                  "cylinder patch " + std::to_string(nx) + "x" + std::to_string(nt) + " ghost layers " +
                      std::to_string(ghost_layers));
+}
+
+Mesh read_obj(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot open OBJ file '" + path + "'");
+  Mesh m;
+  m.nodes_per_cell = 3;
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    std::istringstream ls(line);
+    std::string tag;
+    if (!(ls >> tag) || tag[0] == '#') continue;
+    if (tag == "v") {
+      std::array<double, 3> p{};
+      if (!(ls >> p[0] >> p[1] >> p[2])) throw std::runtime_error(path + ":" + std::to_string(number) + ": expected 'v x y z'");
+      m.nodes.push_back(p);
+    } else if (tag == "f") {
+      std::vector<int> face;
+      std::string item;
+      while (ls >> item) {
+        const long i = std::stol(item.substr(0, item.find('/')));
+        const long idx = i > 0 ? i - 1 : long(m.nodes.size()) + i;
+        if (i == 0 || idx < 0 || idx >= long(m.nodes.size()))
+          throw std::runtime_error(path + ":" + std::to_string(number) + ": vertex index " + item + " out of range");
+        face.push_back(int(idx));
+      }
+      if (face.size() < 3) throw std::runtime_error(path + ":" + std::to_string(number) + ": a face needs 3 vertices");
+      for (std::size_t k = 1; k + 1 < face.size(); ++k)
+        for (int v : {face[0], face[k], face[k + 1]}) m.cells.push_back(v);
+    }
+  }
+  if (m.cells.empty()) throw std::runtime_error("OBJ file '" + path + "' has no faces");
+  m.description = "OBJ " + path + " (" + std::to_string(m.num_nodes()) + " nodes, " + std::to_string(m.num_cells()) + " triangles)";
+  return m;
 }
 
 }  // namespace tendril::loop_shell
