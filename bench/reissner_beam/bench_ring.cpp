@@ -32,8 +32,11 @@ using namespace tendril::beam;
 constexpr int kElements = 4000;
 constexpr double kPi = std::numbers::pi;
 
+bool g_parallel = false;  // BM_Assembly's second argument
+
 BeamProperties filament(double l) {
   BeamProperties p;
+  if (g_parallel) p.parallel_threshold = 512;
   const double E = 1e9, nu = 1.0 / 3, G = E / (2 * (1 + nu)), r = 5e-4;
   const double A = kPi * r * r, I = kPi * std::pow(r, 4) / 4;
   p.stiffness = {E * A, G * 2 * I, E * I, E * I, 6 * (1 + nu) / (7 + 6 * nu) * G * A};
@@ -123,7 +126,9 @@ void BM_ElementKernel(benchmark::State& state) {
 BENCHMARK(BM_ElementKernel);
 
 void BM_Assembly(benchmark::State& state) {
+  g_parallel = state.range(1) != 0;
   Ring ring(0.995, Factorization::Cholesky);
+  g_parallel = false;
   ring.iterate();  // a deformed state
   const bool tangent = state.range(0) != 0;
   const double before = ring.timers.get("assembly");
@@ -132,7 +137,7 @@ void BM_Assembly(benchmark::State& state) {
   state.counters["assembly_ns_per_element"] =
       (ring.timers.get("assembly") - before) * 1e9 / (double(state.iterations()) * kElements);
 }
-BENCHMARK(BM_Assembly)->ArgName("tangent")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Assembly)->ArgNames({"tangent", "openmp"})->Args({0, 0})->Args({1, 0})->Args({1, 1})->Unit(benchmark::kMillisecond);
 
 void BM_NewtonIteration(benchmark::State& state) {
   // Assembly + factorization + solve + update; the state is reset every 3 iterations so every

@@ -1,6 +1,7 @@
 #include "reissner_beam_element.hpp"
 
 #include <cmath>
+#include <cstdint>
 
 #include <tendril/error.hpp>
 
@@ -58,6 +59,17 @@ ReissnerBeamElement::ReissnerBeamElement(const ElementArgs& args, BeamProperties
     s += L;
     couplings_.add({first_node() + a, first_node() + b});
   }
+  // Greedy colouring: a chain or ring needs 2 or 3 colours.
+  std::vector<std::uint64_t> used(m.num_nodes(), 0);  // bit k: a cell of colour k touches the node
+  for (int c = 0; c < m.num_cells(); ++c) {
+    const int a = m.cells[2 * c], b = m.cells[2 * c + 1];
+    int k = 0;
+    while (k < 63 && (((used[a] | used[b]) >> k) & 1u)) ++k;
+    if (k >= int(colours_.size())) colours_.resize(k + 1);
+    colours_[k].push_back(c);
+    used[a] |= std::uint64_t(1) << k;
+    used[b] |= std::uint64_t(1) << k;
+  }
 }
 
 void ReissnerBeamElement::reference_orientations(double* Q) const {
@@ -87,17 +99,35 @@ void ReissnerBeamElement::evaluate_cell(const StateView& state, int c, bool grad
 
 void ReissnerBeamElement::evaluate(const StateView& state, LocalSink& sink) {
   const EvalRequest& want = sink.request();
-  double energy[4] = {0, 0, 0, 0};
-  CorotationalResult r;
-  for (int c = 0; c < couplings_.size(); ++c) {
+  double e0 = 0, e1 = 0, e2 = 0, e3 = 0;
+  auto one = [&](int c, CorotationalResult& r) {
     evaluate_cell(state, c, want.force, want.tangent, r);
-    for (int k = 0; k < 4; ++k) energy[k] += r.energy[k];
     // The tangent is symmetric, so Eigen's column-major array is also the row-major one.
     if (want.force || want.tangent)
       sink.add(c, want.force ? r.gradient.data() : nullptr, want.tangent ? r.tangent.data() : nullptr);
+  };
+  if (couplings_.size() < props_.parallel_threshold) {
+    CorotationalResult r;
+    for (int c = 0; c < couplings_.size(); ++c) {
+      one(c, r);
+      e0 += r.energy[0]; e1 += r.energy[1]; e2 += r.energy[2]; e3 += r.energy[3];
+    }
+  } else {
+    // The sink accepts concurrent blocks of groups that share no node: one colour at a time.
+    for (const auto& cells : colours_) {
+      const int n = int(cells.size());
+#pragma omp parallel for schedule(static) reduction(+ : e0, e1, e2, e3)
+      for (int i = 0; i < n; ++i) {
+        CorotationalResult r;
+        one(cells[i], r);
+        e0 += r.energy[0]; e1 += r.energy[1]; e2 += r.energy[2]; e3 += r.energy[3];
+      }
+    }
   }
-  if (want.energy)
+  if (want.energy) {
+    const double energy[4] = {e0, e1, e2, e3};
     for (int k = 0; k < 4; ++k) sink.add_energy(k, energy[k]);
+  }
 }
 
 void ReissnerBeamElement::mass(const StateView& state, LocalSink& sink) {

@@ -1,6 +1,7 @@
 #pragma once
 // The Reissner beam body: every cell of a centreline mesh is one co-rotational two-node
 // Timoshenko beam (corotational.hpp, local_timoshenko.hpp); 6 DOFs per node.
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -26,6 +27,10 @@ struct BeamProperties {
   std::optional<std::pair<int, int>> growth_nodes;
   std::optional<std::pair<double, double>> growth_arclength;
   std::optional<Vec3> normal;   // initial normal for the reference triads
+  // Bodies with at least this many elements are evaluated by several threads (OpenMP),
+  // colour by colour so that no two concurrent elements share a node. Off by default: on a
+  // loaded machine the barriers between colours cost more than they save.
+  int parallel_threshold = std::numeric_limits<int>::max();
 };
 
 class ReissnerBeamElement final : public Element {
@@ -57,6 +62,7 @@ class ReissnerBeamElement final : public Element {
   std::vector<double> mesh_length_; // per cell
   std::vector<Mat3> offset1_, offset2_;  // C_i = Q_i^T E0 per cell
   std::vector<bool> grows_;         // per cell
+  std::vector<std::vector<int>> colours_;  // cells grouped so that no two in a group share a node
 };
 
 }  // namespace tendril::beam

@@ -40,6 +40,10 @@ Schema beam_schema() {
         "only elements with both nodes in [first, last] grow (body-local node indices)").size(2).optional();
   s.add("growth_zone.arclength", ParamType::RealList, "m",
         "only elements whose reference midpoint arclength lies in [s0, s1] grow").size(2).optional();
+  s.boolean("parallel_assembly",
+            "evaluate bodies of 512 elements or more with OpenMP threads (OMP_NUM_THREADS); "
+            "worth it on an otherwise idle machine only")
+      .defaults(false);
   return s;
 }
 
@@ -71,6 +75,7 @@ std::unique_ptr<Element> make_beam(const ElementArgs& args) {
     b.rotary_inertia[1] = b.rotary_inertia[2] = p.real("section.rhoI");
   }
   b.consistent_mass = p.string("mass_matrix") == "consistent";
+  if (p.boolean("parallel_assembly")) b.parallel_threshold = 512;
   b.growth = p.time_function("growth");
   if (p.has("growth_zone.nodes")) {
     const auto& n = p.integers("growth_zone.nodes");

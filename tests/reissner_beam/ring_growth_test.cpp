@@ -143,3 +143,37 @@ TEST(GrowthZone, ArclengthIntervalSelectsElementsByMidpoint) {
 
 }  // namespace
 }  // namespace tendril::beam::testing
+
+namespace tendril::beam::testing {
+namespace {
+
+TEST(ParallelAssembly, SameForcesAndTangentAsTheSerialLoop) {
+  // A 1201-element ring (odd: three colours) in a deformed state, assembled serially and by
+  // colours in parallel: the same numbers up to the order of floating-point additions.
+  const int n = 1201;
+  std::vector<std::unique_ptr<BeamFixture>> f;
+  for (int threshold : {1 << 30, 16}) {
+    BeamProperties p = filament();
+    p.parallel_threshold = threshold;
+    p.growth = make_constant(1.01);
+    f.push_back(std::make_unique<BeamFixture>(circle_mesh(0.2, n), p));
+    f.back()->fix_all(0);
+    f.back()->finalize();
+    auto& x = f.back()->model.state().x;
+    for (int i = 0; i < n; ++i) x[3 * i + 2] += 1e-3 * std::sin(3 * 2 * kPi * i / n);
+    f.back()->system->evaluate(true);
+  }
+  const auto& g0 = f[0]->system->internal_force();
+  const auto& g1 = f[1]->system->internal_force();
+  const auto& K0 = f[0]->system->tangent().value;
+  const auto& K1 = f[1]->system->tangent().value;
+  ASSERT_EQ(g0.size(), g1.size());
+  ASSERT_EQ(K0.size(), K1.size());
+  const double gs = max_abs(g0), ks = max_abs(K0);
+  for (std::size_t i = 0; i < g0.size(); ++i) EXPECT_NEAR(g0[i], g1[i], 1e-12 * gs);
+  for (std::size_t i = 0; i < K0.size(); ++i) EXPECT_NEAR(K0[i], K1[i], 1e-12 * ks);
+  EXPECT_NEAR(f[0]->system->energy(), f[1]->system->energy(), 1e-12 * f[0]->system->energy());
+}
+
+}  // namespace
+}  // namespace tendril::beam::testing
