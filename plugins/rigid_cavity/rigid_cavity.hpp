@@ -1,0 +1,40 @@
+#pragma once
+// A rigid spherical cavity: the paper's epsilon -> 0 limit, a confinement with no shell DOFs.
+// Every node of the covered bodies is a sphere of its body's contact radius r (beam section
+// radius, half the shell thickness); where it overlaps the wall, delta = |x - c| + r - R > 0,
+// a Hertz repulsion with energy (2/5) k delta^(5/2) pushes it back (force k delta^(3/2),
+// Johnson 1985: sphere on a flat rigid wall, k = 4/3 E* sqrt(r), E* = E / (1 - nu^2)).
+// Frictionless; node-based, so element lengths should not exceed the contact radius by much.
+#include <tendril/interaction.hpp>
+
+namespace tendril::cavity {
+
+// Hertz wall law for one node: energy, d/d delta, d2/d delta2 at overlap delta (0 if delta <= 0).
+struct WallLaw {
+  double energy, first, second;
+};
+WallLaw hertz_wall(double k, double delta);
+
+class RigidCavity final : public ContactModel {
+ public:
+  explicit RigidCavity(const InteractionArgs& args);
+  const CouplingList& couplings() const override { return groups_; }
+  std::vector<std::string> energy_parts() const override { return {"wall"}; }
+  void update(const StateView& state) override;
+  void evaluate(const StateView& state, LocalSink& sink) override;
+  std::vector<std::pair<std::string, double>> statistics() const override;
+
+ private:
+  double stiffness_for(double r) const;
+  std::vector<BodyRef> bodies_;
+  CouplingList groups_;          // one single-node group per covered node (fixed topology)
+  std::vector<double> radius_;   // contact radius per group
+  double center_[3];
+  double R_;
+  double k_given_ = 0, E_ = 0, nu_ = 0;
+  TimeFunctionPtr scale_;        // R(t) = R * scale(t): a shrinking cavity
+  bool radii_known_ = false;
+  int contacts_ = 0;
+};
+
+}  // namespace tendril::cavity
