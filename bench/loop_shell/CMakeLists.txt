@@ -7,3 +7,13 @@ add_executable(loop_shell_scordelis_lo scordelis_lo.cpp)
 target_include_directories(loop_shell_scordelis_lo PRIVATE ${PROJECT_SOURCE_DIR}/tests/loop_shell)
 target_link_libraries(loop_shell_scordelis_lo PRIVATE tendril_core)
 add_dependencies(loop_shell_scordelis_lo tendril_loop_shell)
+
+add_executable(loop_shell_sphere_buckling sphere_buckling.cpp)
+target_include_directories(loop_shell_sphere_buckling PRIVATE ${PROJECT_SOURCE_DIR}/tests/loop_shell)
+target_link_libraries(loop_shell_sphere_buckling PRIVATE tendril_core)
+add_dependencies(loop_shell_sphere_buckling tendril_loop_shell)
+
+add_executable(loop_shell_quadrature_study quadrature_study.cpp)
+target_include_directories(loop_shell_quadrature_study PRIVATE ${PROJECT_SOURCE_DIR}/tests/loop_shell)
+target_link_libraries(loop_shell_quadrature_study PRIVATE tendril_core)
+add_dependencies(loop_shell_quadrature_study tendril_loop_shell)
