@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <cstdint>
+#include <stdexcept>
+#include <string>
 
 #include <tendril/error.hpp>
 
@@ -15,7 +17,7 @@ Vec3 position(const double* x, int node) { return Vec3(x[3 * node], x[3 * node +
 }  // namespace
 
 ReissnerBeamElement::ReissnerBeamElement(const ElementArgs& args, BeamProperties props)
-    : Element(args), props_(std::move(props)) {
+    : Element(args), props_(std::move(props)), body_name_(args.body_name) {
   const Mesh& m = mesh();
   if (m.nodes_per_cell != 2)
     throw Error("reissner_beam body '" + args.body_name + "': cells must have 2 nodes, the mesh has " +
@@ -109,19 +111,31 @@ void ReissnerBeamElement::evaluate(const StateView& state, LocalSink& sink) {
   if (couplings_.size() < props_.parallel_threshold) {
     CorotationalResult r;
     for (int c = 0; c < couplings_.size(); ++c) {
-      one(c, r);
+      try {
+        one(c, r);
+      } catch (const std::runtime_error& e) {
+        throw Error("reissner_beam body '" + body_name_ + "', element " + std::to_string(c) + ": " + e.what());
+      }
       e0 += r.energy[0]; e1 += r.energy[1]; e2 += r.energy[2]; e3 += r.energy[3];
     }
   } else {
     // The sink accepts concurrent blocks of groups that share no node: one colour at a time.
+    // Exceptions must not leave a parallel region: the first failure is kept and rethrown.
+    std::string failure;
     for (const auto& cells : colours_) {
       const int n = int(cells.size());
 #pragma omp parallel for schedule(static) reduction(+ : e0, e1, e2, e3)
       for (int i = 0; i < n; ++i) {
         CorotationalResult r;
-        one(cells[i], r);
+        try {
+          one(cells[i], r);
+        } catch (const std::exception& e) {
+#pragma omp critical(reissner_beam_failure)
+          if (failure.empty()) failure = "element " + std::to_string(cells[i]) + ": " + e.what();
+        }
         e0 += r.energy[0]; e1 += r.energy[1]; e2 += r.energy[2]; e3 += r.energy[3];
       }
+      if (!failure.empty()) throw Error("reissner_beam body '" + body_name_ + "', " + failure);
     }
   }
   if (want.energy) {

@@ -57,6 +57,7 @@ class ReissnerBeamElement final : public Element {
 
  private:
   BeamProperties props_;
+  std::string body_name_;
   CouplingList couplings_;
   std::vector<Mat3> triads_;        // reference triads per body node
   std::vector<double> mesh_length_; // per cell
