@@ -17,3 +17,8 @@ add_executable(loop_shell_quadrature_study quadrature_study.cpp)
 target_include_directories(loop_shell_quadrature_study PRIVATE ${PROJECT_SOURCE_DIR}/tests/loop_shell)
 target_link_libraries(loop_shell_quadrature_study PRIVATE tendril_core)
 add_dependencies(loop_shell_quadrature_study tendril_loop_shell)
+
+add_executable(loop_shell_pinched_cylinder pinched_cylinder.cpp)
+target_include_directories(loop_shell_pinched_cylinder PRIVATE ${PROJECT_SOURCE_DIR}/tests/loop_shell)
+target_link_libraries(loop_shell_pinched_cylinder PRIVATE tendril_core)
+add_dependencies(loop_shell_pinched_cylinder tendril_loop_shell)

@@ -181,6 +181,17 @@ bodies:
 )", 2e-2};
   pressurised.rigid_invariant = false;
   r.add_sample("loop_shell", pressurised);
+  // An open, curved patch with extrapolated boundary ghosts: ghost vertices are combinations
+  // of real nodes, the corners are irregular (valence 4 and 5), consistent mass.
+  r.add_sample("loop_shell", {"cylinder_patch_with_ghosts", R"(
+bodies:
+  - name: panel
+    element: loop_shell
+    mesh: {generator: cylinder_patch, radius: 1.0, length: 0.8, opening: 60, elements: [4, 3]}
+    material: {E: 1.0e6, nu: 0.3, density: 100}
+    mass: consistent
+    thickness: 0.02
+)", 2e-2});
 }
 
 }  // namespace

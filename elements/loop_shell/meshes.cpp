@@ -85,16 +85,20 @@ namespace {
 
 // Lattice triangles over nodes (i, j) with a position map; see meshes.hpp for the numbering.
 template <class Position>
-Mesh lattice(int nx, int ny, int g, Position pos, const std::string& description) {
+Mesh lattice(int nx, int ny, int g, Position pos, const std::string& description, bool periodic = false) {
   if (nx < 1 || ny < 1 || g < 0) throw std::invalid_argument("lattice mesh needs nx, ny >= 1 and ghost_layers >= 0");
+  if (periodic && ny < 3) throw std::invalid_argument("a closed lattice needs at least 3 cells around");
   // Ghost triangles that touch no real node would only add nodes without stiffness: drop
-  // them, and the nodes they alone use, and number the rest in lattice order.
-  const int rows = ny + 1 + 2 * g;
-  auto id = [&](int i, int j) { return (i + g) * rows + (j + g); };
-  auto real = [&](int i, int j) { return i >= 0 && i <= nx && j >= 0 && j <= ny; };
+  // them, and the nodes they alone use, and number the rest in lattice order. Periodic in j:
+  // j wraps around (a closed cylinder), no ghosts in that direction.
+  const int gj = periodic ? 0 : g;
+  const int rows = ny + 1 + 2 * gj;
+  auto wrap = [&](int j) { return periodic ? ((j % ny) + ny) % ny : j; };
+  auto id = [&](int i, int j) { return (i + g) * rows + (wrap(j) + gj); };
+  auto real = [&](int i, int j) { return i >= 0 && i <= nx && (periodic || (j >= 0 && j <= ny)); };
   std::vector<std::array<std::array<int, 2>, 3>> tris;
   for (int i = -g; i < nx + g; ++i)
-    for (int j = -g; j < ny + g; ++j) {
+    for (int j = -gj; j < ny + gj; ++j) {
       tris.push_back({{{i, j}, {i + 1, j}, {i, j + 1}}});
       tris.push_back({{{i + 1, j}, {i + 1, j + 1}, {i, j + 1}}});
     }
@@ -111,7 +115,7 @@ Mesh lattice(int nx, int ny, int g, Position pos, const std::string& description
   }
   int next = 0;
   for (int i = -g; i <= nx + g; ++i)
-    for (int j = -g; j <= ny + g; ++j)
+    for (int j = -gj; j <= (periodic ? ny - 1 : ny + gj); ++j)
       if (number[id(i, j)] == 0) {
         number[id(i, j)] = next++;
         m.nodes.push_back(pos(i, j));
@@ -132,14 +136,16 @@ Mesh rectangle(double lx, double ly, int nx, int ny, int ghost_layers, const std
 }
 
 Mesh cylinder_patch(double radius, double length, double opening, int nx, int nt, int ghost_layers) {
+  const bool closed = std::abs(opening - 2 * M_PI) < 1e-12;
   const double dx = length / nx, dt = opening / nt;
   return lattice(nx, nt, ghost_layers,
                  [&](int i, int j) {
                    const double t = -0.5 * opening + j * dt;
                    return std::array<double, 3>{i * dx, radius * std::sin(t), radius * std::cos(t)};
                  },
-                 "cylinder patch " + std::to_string(nx) + "x" + std::to_string(nt) + " ghost layers " +
-                     std::to_string(ghost_layers));
+                 (closed ? "closed cylinder " : "cylinder patch ") + std::to_string(nx) + "x" + std::to_string(nt) +
+                     " ghost layers " + std::to_string(ghost_layers),
+                 closed);
 }
 
 Mesh read_obj(const std::string& path) {

@@ -25,7 +25,8 @@ Mesh rectangle(double lx, double ly, int nx, int ny, int ghost_layers,
                const std::array<double, 3>& origin = {0, 0, 0});
 // Part of a cylinder of radius R around the x axis: x in [0, length], angle theta in
 // [-opening/2, opening/2] from the +z axis, position (x, R sin(theta), R cos(theta));
-// normals point away from the axis.
+// normals point away from the axis. An opening of exactly 360 degrees closes the cylinder
+// (the seam is joined; only the two ends are open).
 Mesh cylinder_patch(double radius, double length, double opening_radians, int nx, int ntheta,
                     int ghost_layers);
 
