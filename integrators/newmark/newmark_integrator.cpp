@@ -45,6 +45,7 @@ void NewmarkIntegrator::run(Run& run) {
     work.external = get("work_external");
     work.damping = get("work_damping");
     damping_mass = get("damping_mass");
+    if (get("solver_ldlt") != 0.0) sys.solver().set_kind(Factorization::LDLT);
     run.log("newmark: resumed from " + c.resume_from + " at t = " + num(model.state().t) + ", step " +
             std::to_string(accepted));
     sys.evaluate(true);
@@ -79,7 +80,8 @@ void NewmarkIntegrator::run(Run& run) {
     if (c.write_checkpoint) {
       dynamics::Checkpoint cp{"newmark", sys.save(), {}};
       cp.scalars = {{"h_next", h}, {"steps", double(accepted)}, {"work_external", work.external},
-                    {"work_damping", work.damping}, {"damping_mass", damping_mass}};
+                    {"work_damping", work.damping}, {"damping_mass", damping_mass},
+                    {"solver_ldlt", sys.solver().kind() == Factorization::LDLT ? 1.0 : 0.0}};
       dynamics::write_checkpoint(run.output_dir() + "/" + c.checkpoint_file, cp, model);
     }
     if (c.write_history && !history.empty()) history.write(run.output_dir() + "/dynamics.csv");
@@ -95,6 +97,7 @@ void NewmarkIntegrator::run(Run& run) {
   run.step_accepted(info);
 
   std::string last_failure;
+  bool after_rejection = false;  // no growth right after a rejected attempt (Hairer & Wanner's rule)
   while (reason.empty()) {
     // Stretch a step by up to 10 % rather than leave a sliver before t_end: on a tiny step the
     // accelerations du / (beta h^2) are dominated by the round-off of the positions.
@@ -109,6 +112,7 @@ void NewmarkIntegrator::run(Run& run) {
       sys.restore(before);
       sys.rollback_step();
       ++stats.rejected_steps;
+      after_rejection = true;
       last_failure = r.converged ? "local error " + num(r.error) + " x tolerance" : r.failure;
       h = r.converged ? h_try * std::clamp(0.9 * std::pow(r.error, -1.0 / 3.0), 0.2, 0.9) : 0.5 * h_try;
       run.log("newmark: step " + std::to_string(accepted + 1) + " at t = " + num(model.state().t) + " (dt " +
@@ -123,6 +127,8 @@ void NewmarkIntegrator::run(Run& run) {
     }
     sys.commit_step();
     ++accepted;
+    const bool was_rejected = after_rejection;
+    after_rejection = false;
     work.external += r.work.external;
     work.damping += r.work.damping;
 
@@ -130,6 +136,7 @@ void NewmarkIntegrator::run(Run& run) {
     if (s_.adaptive) {
       double f = r.error > 0 ? 0.9 * std::pow(r.error, -1.0 / 3.0) : 2.0;
       if (r.iterations > s_.desired_iterations) f = std::min(f, std::sqrt(double(s_.desired_iterations) / r.iterations));
+      if (was_rejected) f = std::min(f, 1.0);
       h = std::clamp(h_try * std::clamp(f, 0.2, 2.0), dt_min, dt_max);
     } else {
       h = std::min(2.0 * h, *c.dt);  // back to the fixed dt after a cut (not after the clip to t_end)

@@ -30,6 +30,10 @@ Schema newmark_schema() {
   s.integer("desired_iterations", "Newton iterations per step above which adaptive steps stop growing")
       .defaults(std::int64_t(4))
       .at_least(1);
+  s.string("indefinite", "when the effective tangent is not positive definite: ldlt (switch the solver to "
+                         "LDL^T for the rest of the run) or reject (reject the step and retry with a smaller dt)")
+      .one_of({"ldlt", "reject"})
+      .defaults(std::string("ldlt"));
   return s;
 }
 
@@ -45,6 +49,7 @@ NewmarkSettings read_settings(const Params& p) {
   s.adaptive = p.boolean("adaptive");
   s.error_tolerance = p.real("error_tolerance");
   s.desired_iterations = int(p.integer("desired_iterations"));
+  s.indefinite_ldlt = p.string("indefinite") == "ldlt";
   if (!s.common.dt) throw InputError(p.origin(), "newmark needs dt (the initial or fixed time step)");
   if (s.tolerance == 0.0 && s.increment_tolerance == 0.0)
     throw InputError(p.where("tolerance"), "tolerance and increment_tolerance are both 0: Newton could never converge");

@@ -17,6 +17,7 @@ struct NewmarkSettings {
   bool adaptive = true;
   double error_tolerance = 1e-4;      // local error / length_scale (translations), rad (rotations)
   int desired_iterations = 4;
+  bool indefinite_ldlt = true;        // indefinite effective tangent: LDL^T (else reject the step)
 };
 
 Schema newmark_schema();

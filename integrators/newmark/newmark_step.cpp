@@ -144,8 +144,18 @@ bool NewmarkStep::factorize(std::string& why) {
   const double cm = 1.0 / (b * h * h) + c_mass_ * g / (b * h);
   inertia_.add_translational(S, cm);
   inertia_.add_rotational(S, sys_.model(), cm);
-  const FactorResult f = sys_.factorize(S);
+  FactorResult f = sys_.factorize(S);
   ++run_.stats().factorizations;
+  if (!f.ok && s_.indefinite_ldlt && sys_.solver().kind() == Factorization::Cholesky) {
+    // Geometric stiffness (compression, non-equilibrium moments in the rotation chart) can
+    // outweigh the inertia at large steps; Newton does not need a definite matrix. Continue
+    // with LDL^T for the rest of the run.
+    run_.log("newmark: effective tangent not positive definite (column " + std::to_string(f.failed_column) +
+             "); switching the solver to LDL^T");
+    sys_.solver().set_kind(Factorization::LDLT);
+    f = sys_.factorize(S);
+    ++run_.stats().factorizations;
+  }
   if (!f.ok) why = "effective tangent not positive definite (column " + std::to_string(f.failed_column) + "): " + f.message;
   return f.ok;
 }
@@ -230,17 +240,25 @@ StepResult NewmarkStep::solve(const State& s0, double h) {
 
   // --- local error (Zienkiewicz & Xie 1991): e = h^2 (beta - 1/6) (a1 - a0) ---
   const double c = std::abs(s_.beta - 1.0 / 6.0) * h * h;
-  double err = 0;
+  // Root mean square over the free DOFs (Hairer, Norsett & Wanner's norm): the maximum over DOFs
+  // follows single high-frequency components and makes the controller reject often.
+  double err2 = 0;
+  int count = 0;
   const State& st = m.state();
   for (int e = 0; e < n; ++e) {
     const int dof = m.equation_dof(e);
-    if (dof - m.node_first_dof(m.dof_node(dof)) < 3) err = std::max(err, c * std::abs(st.a[dof] - s0.a[dof]) / length_scale);
+    if (dof - m.node_first_dof(m.dof_node(dof)) < 3) {
+      const double x = c * (st.a[dof] - s0.a[dof]) / length_scale;
+      err2 += x * x;
+      ++count;
+    }
   }
   for (const Rot& rt : rot_) {
-    bool free = false;
-    for (int k = 0; k < 3; ++k) free = free || m.equation(rt.dof0 + k) >= 0;
-    if (free) err = std::max(err, c * (rt.A - rt.A0).lpNorm<Eigen::Infinity>());
+    int free = 0;
+    for (int k = 0; k < 3; ++k) free += m.equation(rt.dof0 + k) >= 0;
+    if (free) err2 += c * c * (rt.A - rt.A0).squaredNorm() * free / 3.0, count += free;
   }
+  const double err = count ? std::sqrt(err2 / count) : 0.0;
   res.error = err / s_.error_tolerance;
 
   // --- work of external and damping forces over the step (trapezoidal rule on the increment) ---

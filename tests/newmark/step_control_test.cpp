@@ -37,9 +37,12 @@ void expect_same_state(const tendril::State& a, const tendril::State& b) {
 
 TEST(NewmarkStepControl, RejectedStepLeavesNoTrace) {
   // dt = 0.1 is far too coarse for error_tolerance 1e-5: the first attempt is rejected and
-  // retried with a smaller dt h1. A run that starts directly with h1 must then produce the
-  // same trajectory to the bit, which it can only if the rejection restored x, q, v, a.
-  const std::string common = "error_tolerance: 1.0e-5, dt_min: 1.0e-6, dt_max: 0.1, max_steps: 15, t_end: 10";
+  // retried with a smaller dt h1. A run that starts directly with h1 must then reach the
+  // same state to the bit, which it can only if the rejection restored x, q, v, a exactly.
+  // (indefinite: reject, so that the coarse first attempt cannot switch the solver to LDL^T
+  // for the rest of run A: the comparison is about the state, not the solver.)
+  const std::string common =
+      "error_tolerance: 1.0e-5, dt_min: 1.0e-6, dt_max: 0.1, max_steps: 1, t_end: 10, indefinite: reject";
   Scene a(rod("dt: 0.1, " + common));
   auto run_a = a.run(test_dir("reject_a"));
   ASSERT_GE(run_a->stats().rejected_steps, 1);
@@ -49,12 +52,9 @@ TEST(NewmarkStepControl, RejectedStepLeavesNoTrace) {
 
   Scene b(rod("dt: " + str(h1) + ", " + common));
   auto run_b = b.run(test_dir("reject_b"));
-  int first_step_rejections = 0;
-  for (const auto& l : run_a->log_lines) first_step_rejections += l.find("step 1 at") != std::string::npos;
-  ASSERT_GE(first_step_rejections, 1);
-  EXPECT_EQ(run_b->stats().rejected_steps, run_a->stats().rejected_steps - first_step_rejections);
-  ASSERT_EQ(run_a->steps.size(), run_b->steps.size());
-  for (std::size_t i = 0; i < run_a->steps.size(); ++i) EXPECT_EQ(run_a->steps[i].dt, run_b->steps[i].dt) << i;
+  EXPECT_EQ(run_b->stats().rejected_steps, 0);
+  ASSERT_EQ(run_b->steps.size(), 2u);
+  EXPECT_EQ(run_b->steps[1].dt, h1);
   expect_same_state(a.model().state(), b.model().state());
 }
 
@@ -91,12 +91,37 @@ bodies:
     boundary:
       - {nodes: [0, 2], fix: all}
       - {nodes: [1], fix: [uz]}
-integrator: {type: newmark, dt: 10, t_end: 20, adaptive: false, initial: {velocity: [0, 1.0e-6, 0]}}
+integrator: {type: newmark, dt: 10, t_end: 20, adaptive: false, indefinite: reject, initial: {velocity: [0, 1.0e-6, 0]}}
 )");
   auto run = s.run(test_dir("indefinite"));
   EXPECT_GE(run->stats().rejected_steps, 1);
   bool logged = false;
   for (const auto& l : run->log_lines) logged = logged || l.find("not positive definite") != std::string::npos;
+  EXPECT_TRUE(logged);
+  EXPECT_NEAR(s.model().state().t, 20.0, 1e-12);
+}
+
+TEST(NewmarkStepControl, IndefiniteEffectiveTangentSwitchesToLDLT) {
+  // The same squeezed pair with the default `indefinite: ldlt`: no rejection, the step is
+  // solved with LDL^T (the middle node then starts to buckle sideways, as it physically must).
+  Scene s(R"(
+bodies:
+  - name: pair
+    element: truss
+    mesh: {generator: explicit, nodes: [[0, 0, 0], [1, 0, 0], [2, 0, 0]], cells: [[0, 1], [1, 2]]}
+    material: {E: 100, density: 1.0}
+    section: {A: 1.0}
+    growth: 1.2
+    boundary:
+      - {nodes: [0, 2], fix: all}
+      - {nodes: [1], fix: [uz]}
+integrator: {type: newmark, dt: 10, t_end: 20, adaptive: false, initial: {velocity: [0, 1.0e-6, 0]}}
+)");
+  auto run = s.run(test_dir("indefinite_ldlt"));
+  EXPECT_EQ(run->stats().rejected_steps, 0);
+  EXPECT_EQ(s.scene->model.num_equations(), 2);
+  bool logged = false;
+  for (const auto& l : run->log_lines) logged = logged || l.find("LDL^T") != std::string::npos;
   EXPECT_TRUE(logged);
   EXPECT_NEAR(s.model().state().t, 20.0, 1e-12);
 }
