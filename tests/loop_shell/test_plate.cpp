@@ -129,3 +129,31 @@ TEST(SimplySupportedPlate, CentreDeflectionConvergesToNavierSolution) {
   EXPECT_LT(err[2], 0.65 * err[1]);
   EXPECT_NEAR((2 * w_n[2] - w_n[1]) / w_ref, 1.0, 0.01);
 }
+
+TEST(SimplySupportedStrip, FreeEdgesAllowAnticlasticBending) {
+  // A narrow strip (b/L = 0.1, nu = 0.3) simply supported at its ends, long edges free: the
+  // free edges must let the strip curve anticlastically, so the deflection approaches the
+  // beam value 5 q L^4 / (384 E h^3/12), not the plate-strip value (1 - nu^2) times it.
+  const double L = 1.0, E = 1.0e6, h = 0.01, q = 1e-5, nu = 0.3;
+  const double w_beam = 5 * q * L * L * L * L / (384 * E * h * h * h / 12);
+  std::vector<double> ratio;
+  for (int n : {16, 32}) {
+    const double dx = L / n;
+    auto f = [](double v) { return std::to_string(v); };
+    ShellModel m("bodies:\n  - name: strip\n    element: loop_shell\n"
+                 "    mesh: {generator: rectangle, size: [1, 0.1], elements: [" + std::to_string(n) + ", " +
+                 std::to_string(n / 10 + 2) + "]}\n"
+                 "    material: {E: 1.0e6, nu: 0.3}\n    thickness: 0.01\n"
+                 "    body_force: [0, 0, " + f(-q) + "]\n    boundary:\n"
+                 "      - {plane: {axis: x, at: 0, tol: " + f(0.01 * dx) + "}, fix: [uz]}\n"
+                 "      - {plane: {axis: x, at: 1, tol: " + f(0.01 * dx) + "}, fix: [uz]}\n"
+                 "      - {near: [0, 0, 0], fix: [ux, uy]}\n      - {near: [1, 0, 0], fix: [uy]}\n");
+    m.newton(1.0, 1e-8, w_beam);
+    const double p[3] = {L / 2, 0, 0};
+    ratio.push_back(-m.limit_points()[m.model.nearest_node(p)][2] / w_beam);
+    std::printf("simply supported strip n=%d: free-edge deflection / beam theory = %.5f (plate strip: %.4f)\n", n,
+                ratio.back(), 1 - nu * nu);
+  }
+  EXPECT_GT(ratio[1], ratio[0]);
+  EXPECT_NEAR(ratio[1], 1.0, 0.02);
+}
