@@ -308,11 +308,11 @@ void ExplicitIntegrator::run(Run& run) {
   run.step_accepted(info);
 
   while (reason.empty()) {
+    // Inertia collected at every step (as in newmark): growing bodies gain mass, and a resumed
+    // run recomputes exactly what the uninterrupted one used.
+    ex.assemble_inertia();
     const bool estimate = !c.dt && s_.estimate_every > 0 && accepted > 0 && accepted % s_.estimate_every == 0;
-    if (estimate) {
-      ex.assemble_inertia();
-      h = stable_step();
-    }
+    if (estimate) h = stable_step();
     const double remaining = c.t_end - model.state().t;
     const double h_try = remaining <= 1.1 * h ? remaining : h;
     const std::vector<double> f0 = sys.external_force(), d0 = ex.damping_force(damping);

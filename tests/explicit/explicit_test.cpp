@@ -109,4 +109,31 @@ integrator: {type: explicit, t_end: 20, initial: {velocity: [1.0e-7, 0, 0]}}
   EXPECT_LE(worst, 1.01 * first);
 }
 
+TEST(Explicit, ResumedRotatingRunContinuesToTheBit) {
+  // The precessing rod of tests/newmark/rotation_test.cpp (explicit material rotation update
+  // with its gyroscopic fixed point, stable-step re-estimation every 100 steps): a run
+  // interrupted by a stop request and resumed from its checkpoint must reach the same state.
+  const std::string rod = R"(
+bodies:
+  - name: rod
+    element: reissner_beam
+    mesh: {generator: line, start: [-0.5, 0, 0], end: [0.5, 0, 0], elements: 4}
+    section: {type: general, EA: 1.0e4, EI1: 100, EI2: 100, GJ: 100, kGA: 1.0e4, rhoA: 1.0, rhoI: 0.02}
+integrator: {type: explicit, max_steps: 400, initial: {angular_velocity: [3, 0, 6.283185307179586]})";
+  Scene a(rod + "}\n");
+  auto run_a = a.run(test_dir("resume_whole"));
+  ASSERT_EQ(run_a->stats().stop_reason, "max_steps reached");
+  Scene b(rod + "}\n");
+  auto run_b = b.run(test_dir("resume_first"), {}, 150);
+  ASSERT_EQ(run_b->stats().stop_reason, "stopped on request");
+  Scene c(rod + ", resume_from: " + test_dir("resume_first") + "/checkpoint.txt}\n");
+  auto run_c = c.run(test_dir("resume_second"));
+  EXPECT_EQ(run_c->steps.back().step, 400);
+  EXPECT_EQ(a.model().state().t, c.model().state().t);
+  EXPECT_EQ(a.model().state().x, c.model().state().x);
+  EXPECT_EQ(a.model().state().q, c.model().state().q);
+  EXPECT_EQ(a.model().state().v, c.model().state().v);
+  EXPECT_EQ(a.model().state().a, c.model().state().a);
+}
+
 }  // namespace
