@@ -393,6 +393,10 @@ OutputGeometry LoopShellElement::output(const StateView& state) const {
   }
   OutputField ms{"membrane_strain", 1, {}}, bs{"bending_strain", 1, {}};
   OutputField me{"membrane_energy_density", 1, {}}, be{"bending_energy_density", 1, {}};
+  // Each element's share of the enclosed volume, 1/3 \int x . n dA: the cells sum to the
+  // volume enclosed by a closed, outward-oriented limit surface.
+  OutputField vol{"enclosed_volume_share", 1, {}};
+  const int nq = int(weights_.size());
   const double s = props_.reference_scale ? props_.reference_scale->value(state.t) : 1.0;
   for (int e = 0; e < surface_->num_elements(); ++e) {
     const auto& t = net.triangles[surface_->element_triangle(e)];
@@ -415,8 +419,14 @@ OutputGeometry LoopShellElement::output(const StateView& state) const {
     add_kirchhoff_love(P, unit, props_.thickness, false, false, pe);
     me.values.push_back(pe.membrane);
     be.values.push_back(pe.bending);
+    double v = 0;
+    for (int q = 0; q < nq; ++q) {
+      const SurfacePoint Q = surface_point(state.x, e, q);
+      v += weights_[q] * Q.x.dot(Q.a1.cross(Q.a2)) / 3.0;
+    }
+    vol.values.push_back(v);
   }
-  out.cell_fields = {std::move(ms), std::move(bs), std::move(me), std::move(be)};
+  out.cell_fields = {std::move(ms), std::move(bs), std::move(me), std::move(be), std::move(vol)};
   return out;
 }
 

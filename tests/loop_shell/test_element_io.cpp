@@ -67,7 +67,7 @@ TEST(ShellOutput, StrainFieldsOfAUniformScaling) {
   auto& x = m.model.state().x;
   for (double& v : x) v *= lambda;
   const tendril::OutputGeometry out = m.body().output(m.view());
-  ASSERT_EQ(out.cell_fields.size(), 4u);
+  ASSERT_EQ(out.cell_fields.size(), 5u);
   const int cells = int(out.cells.size()) / 3;
   EXPECT_EQ(cells, 1280);
   double mean_bending = 0;
@@ -83,6 +83,20 @@ TEST(ShellOutput, StrainFieldsOfAUniformScaling) {
   EXPECT_NEAR(mean_bending, 1.0, 0.02);
   for (std::size_t i = 0; i < out.points.size(); ++i)
     EXPECT_NEAR(shell_test::norm(out.points[i]) / (lambda * R), 1.0, 1e-2);
+}
+
+TEST(ShellOutput, EnclosedVolumeSharesSumToThePressureVolume) {
+  // The pressure potential is -p V; the output's per-element volume shares must sum to the
+  // same V, which approaches 4/3 pi R^3 (the limit surface lies slightly inside the nodes).
+  ShellModel m(sphere(3, "    pressure: 7.0\n"));
+  m.system->evaluate(false);
+  const double V_pressure = -m.energy_part("s.pressure") / 7.0;
+  const auto out = m.body().output(m.view());
+  double V = 0;
+  for (double v : out.cell_fields[4].values) V += v;
+  EXPECT_NEAR(V / V_pressure, 1.0, 1e-12);
+  EXPECT_NEAR(V / (4.0 / 3.0 * M_PI * 0.125), 1.0, 0.02);
+  EXPECT_LT(V, 4.0 / 3.0 * M_PI * 0.125);
 }
 
 TEST(ObjMesh, SameModelAsTheGenerator) {
