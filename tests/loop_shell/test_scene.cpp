@@ -1,0 +1,49 @@
+// A loop_shell scene run end to end through the kernel: scene text, the static integrator
+// (load stepping), VTK output.
+#include <cmath>
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <tendril/plugin_loader.hpp>
+#include <tendril/registry.hpp>
+#include <tendril/scene.hpp>
+
+#include "shell_fixture.hpp"
+
+TEST(ShellScene, ShrinkingSphereThroughTheStaticIntegrator) {
+  // The reference shrinks to s = 0.7 in 5 load steps; the free sphere must follow exactly
+  // (x = s X) and the VTK observer must write the limit surface.
+  const auto dir = std::filesystem::temp_directory_path() / "loop_shell_scene_test";
+  std::filesystem::remove_all(dir);
+  const std::string yaml =
+      "bodies:\n"
+      "  - name: sphere\n"
+      "    element: loop_shell\n"
+      "    mesh: {generator: icosphere, radius: 1.0, level: 2}\n"
+      "    material: {E: 1.0e6, nu: 0.3}\n"
+      "    thickness: 0.02\n"
+      "    reference_scale: {type: ramp, t0: 0, t1: 1, value0: 1, value1: 0.7}\n" +
+      shell_test::sphere_supports(1.0) +
+      "integrator: {type: static, method: load, steps: 5, adaptive: false, tolerance: 1e-10}\n"
+      "observers:\n"
+      "  - {type: vtk, every: 1}\n"
+      "output: " + dir.string() + "\n";
+  tendril::Registry registry;
+  tendril::PluginLoader loader(registry);
+  auto scene = tendril::load_scene_text(yaml, "shrink.yaml", {}, loader);
+  const tendril::RunStats stats = tendril::run_scene(*scene, loader, false);
+  EXPECT_EQ(stats.steps, 5);
+  const auto& X = scene->model.reference_positions();
+  const auto& x = scene->model.state().x;
+  double err = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) err = std::max(err, std::abs(x[i] - 0.7 * X[i]));
+  EXPECT_LT(err, 1e-8);
+  int vtk_files = 0;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(dir)) {
+    const auto ext = entry.path().extension().string();
+    vtk_files += ext == ".vtu" || ext == ".vtp" || ext == ".vtk";
+  }
+  EXPECT_GE(vtk_files, 1);
+  std::filesystem::remove_all(dir);
+}
