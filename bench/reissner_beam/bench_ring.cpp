@@ -3,11 +3,10 @@
 //
 //   build/bin/bench_reissner_beam_ring --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 //
-// Before the timings it prints a Newton study: the ring's reference length is changed in one
-// step (l = 0.99: shrinking, tension, SPD tangent, Cholesky; l = 1.01: growing, compression,
-// indefinite tangent, LDL^T) with node 0 clamped, and Newton runs from the initial circle to the
-// new stress-free circle. It prints |r| per iteration and |r_k+1| / |r_k|^2, which levels off
-// for quadratic convergence.
+// Before the timings it prints Newton studies (node 0 clamped): the reference length changed in
+// one step (l = 0.99: tension, SPD tangent, Cholesky; l = 1.01: compression, indefinite
+// tangent, LDL^T), and a load-stepped large out-of-plane deflection with the residual and
+// correction history of every iteration.
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -87,24 +86,57 @@ struct Ring {
   }
 };
 
-// amplitude: out-of-plane saddle deflection (mode 2) of the initial state, triads untouched.
-void newton_study(double l, double amplitude, Factorization kind, const char* label) {
+// Newton from the initial circle after a one-step change of the reference length l.
+void growth_study(double l, Factorization kind, const char* label) {
   Ring ring(l, kind);
-  auto& x = ring.model.state().x;
-  for (int i = 0; i < kElements; ++i) x[3 * i + 2] += amplitude * (std::cos(2 * 2 * kPi * i / kElements) - 1);
-  std::printf("Newton study, %s (l = %.2f, initial saddle %.0f mm, %s), %d elements, %d equations\n", label, l,
-              amplitude * 1e3, kind == Factorization::Cholesky ? "Cholesky" : "LDL^T", kElements,
-              ring.system->num_equations());
-  double previous = 0;
-  for (int it = 0; it < 40; ++it) {
+  std::printf("Newton study, %s (l = %.2f in one step, %s), %d elements, %d equations\n", label, l,
+              kind == Factorization::Cholesky ? "Cholesky" : "LDL^T", kElements, ring.system->num_equations());
+  for (int it = 0; it < 10; ++it) {
     ring.system->evaluate(false);
     const double r = ring.residual_norm();
-    if (it == 0) std::printf("  iteration %2d  |r|_inf = %.3e N\n", it, r);
-    else std::printf("  iteration %2d  |r|_inf = %.3e N   |r| / |r_prev|^2 = %.3e\n", it, r, r / (previous * previous));
+    std::printf("  iteration %d  |r|_inf = %.3e N\n", it, r);
     if (r < 1e-9) break;
-    previous = r;
     ring.iterate();
   }
+}
+
+// Load-stepped Newton on a large out-of-plane deflection: node 0 clamped, a dead force F t
+// along z at the opposite node, t = 0.2, 0.4, ..., 1. Prints |r| and the largest position
+// correction |dx| per iteration; |r| stops at the round-off floor eps |x| EA / Le ~ 1e-10 N,
+// the corrections show the quadratic convergence below it.
+void out_of_plane_study(double F) {
+  Ring ring(1.0, Factorization::LDLT);
+  const int dof = 6 * (kElements / 2) + 2;
+  ring.model.add_load({dof, F, make_linear(0.0, 1.0)});
+  ring.system = std::make_unique<System>(ring.model, ring.timers);
+  ring.system->solver().set_kind(Factorization::LDLT);
+  std::printf("Newton study, out-of-plane force %.1e N at the node opposite the clamp, 5 load steps (LDL^T)\n", F);
+  int total = 0;
+  for (int step = 1; step <= 5; ++step) {
+    ring.system->set_time(0.2 * step);
+    std::printf("  step %d (t = %.1f):", step, 0.2 * step);
+    int it = 0;
+    for (; it < 20; ++it) {
+      ring.system->evaluate(true);
+      const std::vector<double> r = ring.system->residual();
+      double rn = 0;
+      for (double v : r) rn = std::max(rn, std::fabs(v));
+      const FactorResult f = ring.system->factorize(ring.system->tangent());
+      if (!f.ok) throw std::runtime_error("factorization failed: " + f.message);
+      std::vector<double> dq(r.size());
+      ring.system->solve(r, dq);
+      double dx = 0;
+      for (std::size_t e = 0; e < dq.size(); ++e)
+        if (ring.model.equation_dof(int(e)) % 6 < 3) dx = std::max(dx, std::fabs(dq[e]));
+      std::printf("  |r| %.1e |dx| %.1e;", rn, dx);
+      if (dx < 1e-13) break;
+      ring.system->apply_increment(dq);
+    }
+    total += it;
+    const double z = ring.model.state().x[3 * (kElements / 2) + 2];
+    std::printf("  -> %d iterations, deflection %.4f m\n", it, z);
+  }
+  std::printf("  %d Newton iterations in 5 steps\n", total);
 }
 
 void BM_ElementKernel(benchmark::State& state) {
@@ -164,9 +196,9 @@ BENCHMARK(BM_NewtonIteration)->ArgName("ldlt")->Arg(0)->Arg(1)->Unit(benchmark::
 }  // namespace
 
 int main(int argc, char** argv) {
-  newton_study(0.99, 0.0, Factorization::Cholesky, "shrinking ring");
-  newton_study(1.01, 0.0, Factorization::LDLT, "growing ring");
-  newton_study(1.0, 0.005, Factorization::LDLT, "saddle-deflected ring returning to the circle");
+  growth_study(0.99, Factorization::Cholesky, "shrinking ring");
+  growth_study(1.01, Factorization::LDLT, "growing ring");
+  out_of_plane_study(5e-6);
   std::printf("solver: %s\n\n", LinearSolver::backend_description().c_str());
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();

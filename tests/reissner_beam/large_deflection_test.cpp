@@ -166,3 +166,34 @@ TEST(Mattiasson, TipDeflectionConverges) {
 
 }  // namespace
 }  // namespace tendril::beam::testing
+
+namespace tendril::beam::testing {
+namespace {
+
+TEST(Newton, ConvergesQuadraticallyWithTheConsistentTangent) {
+  // A spatial cantilever under a tip dead load (0, -1, 0.3) t, t = 1..10 (large 3D deflection
+  // with torsion). Moderately stiff axial and shear (EA = kGA = 1e3 EI / L^2) so that the
+  // quadratic range is wide enough to see. From the first residual below 1e-3 (forces ~1),
+  // Newton with a consistent tangent reaches 1e-10 in at most 3 more iterations (1e-3, 1e-6,
+  // 1e-12); a linearly convergent iteration would need 7 at rate 0.1 and 4 even at rate 0.01.
+  BeamProperties p;
+  p.stiffness = {.EA = 1e3, .GJ = 0.8, .EI1 = 1.0, .EI2 = 1.0, .kGA = 1e3};
+  const int n = 16;
+  BeamFixture f(straight_mesh(Vec3::Zero(), Vec3::UnitX(), n), p);
+  f.fix_all(0);
+  f.load(n, 1, -1.0);
+  f.load(n, 2, 0.3);
+  f.finalize();
+  for (int step = 1; step <= 10; ++step) {
+    f.solve(step, 1e-10);
+    const std::vector<double>& r = f.residual_history;
+    std::size_t first = 0;
+    while (first < r.size() && r[first] >= 1e-3) ++first;
+    ASSERT_LT(first, r.size());
+    EXPECT_LE(r.size() - 1 - first, 3u) << "step " << step;
+    EXPECT_LE(f.residual_history.size(), 9u) << "step " << step;
+  }
+}
+
+}  // namespace
+}  // namespace tendril::beam::testing
