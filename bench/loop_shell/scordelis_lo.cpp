@@ -27,10 +27,13 @@ int main(int argc, char** argv) {
     shell_test::ShellModel m(s);
     const auto ref = m.limit_points();
     m.newton(1.0, 1e-8, 0.3);
+    // Both free edges (the lattice's diagonals make them differ slightly) and the crown.
     const double t = 40 * M_PI / 180, p[3] = {25, -25 * std::sin(t), 25 * std::cos(t)};
-    const int mid = m.model.nearest_node(p);
-    const double w = ref[mid][2] - m.limit_points()[mid][2];
-    std::printf("%3d %6d %.5f %.4f\n", n, m.system->num_equations(), w, w / 0.3024);
+    const double p2[3] = {25, 25 * std::sin(t), 25 * std::cos(t)}, crown[3] = {25, 0, 25};
+    const auto cur = m.limit_points();
+    const int a = m.model.nearest_node(p), b = m.model.nearest_node(p2), c = m.model.nearest_node(crown);
+    const double w = ref[a][2] - cur[a][2], w2 = ref[b][2] - cur[b][2], wc = ref[c][2] - cur[c][2];
+    std::printf("%3d %6d %.5f %.4f   other edge %.5f, crown %.5f\n", n, m.system->num_equations(), w, w / 0.3024, w2, wc);
   }
   return 0;
 }
