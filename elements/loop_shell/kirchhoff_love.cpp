@@ -79,7 +79,11 @@ void add_kirchhoff_love(const SurfacePoint& p, const ReferencePoint& ref, double
   if (!want_hessian) return;
 
   Mat18& H = out.hessian;
-  H.noalias() += w * (Dm.transpose() * ref.C * Dm + bend * (Db.transpose() * ref.C * Db));
+  // Small fixed-size products: coefficient-based (lazyProduct) beats Eigen's GEMM path here.
+  const Eigen::Matrix<double, 3, 18> CDm = (w * ref.C).lazyProduct(Dm);
+  const Eigen::Matrix<double, 3, 18> CDb = (w * bend * ref.C).lazyProduct(Db);
+  H.noalias() += Dm.transpose().lazyProduct(CDm);
+  H.noalias() += Db.transpose().lazyProduct(CDb);
   // Second derivatives of the membrane strains, weighted by the membrane stresses.
   const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
   H.block<3, 3>(3, 3) += w * sm(0) * I;

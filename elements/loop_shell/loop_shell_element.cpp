@@ -233,7 +233,7 @@ void LoopShellElement::element_block(const double* x, int e, const LoadState& L,
   const int nq = int(weights_.size());
   for (int q = 0; q < nq; ++q) {
     const Eigen::Map<const TMat> T(table(e, q), 6, n);
-    const Eigen::Matrix<double, 6, 3> Z = T * X;
+    const Eigen::Matrix<double, 6, 3> Z = T.lazyProduct(X);
     SurfacePoint P;
     P.x = Z.row(0).transpose(); P.a1 = Z.row(1).transpose(); P.a2 = Z.row(2).transpose();
     P.a11 = Z.row(3).transpose(); P.a22 = Z.row(4).transpose(); P.a12 = Z.row(5).transpose();
@@ -250,15 +250,15 @@ void LoopShellElement::element_block(const double* x, int e, const LoadState& L,
     }
     if (!grad) continue;
     const Eigen::Map<const Eigen::Matrix<double, 6, 3, Eigen::RowMajor>> Gm(pe.gradient.data());
-    F.noalias() += T.transpose() * Gm;
+    F.noalias() += T.transpose().lazyProduct(Gm);
     if (!hess) continue;
     for (int i = 0; i < 3; ++i)
       for (int j = i; j < 3; ++j) {
         Eigen::Matrix<double, 6, 6> G;
         for (int k = 0; k < 6; ++k)
           for (int l = 0; l < 6; ++l) G(k, l) = pe.hessian(3 * k + i, 3 * l + j);
-        const Eigen::Matrix<double, 6, N> GT = G * T;
-        Kij[i][j].noalias() += T.transpose() * GT;
+        const Eigen::Matrix<double, 6, N> GT = G.lazyProduct(T);
+        Kij[i][j].noalias() += T.transpose().lazyProduct(GT);
       }
   }
   if (!grad) return;
