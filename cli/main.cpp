@@ -61,7 +61,23 @@ void print_type(const tendril::TypeInfo& t) {
 int cmd_plugins(const std::vector<std::string>& args) {
   tendril::Registry reg;
   tendril::PluginLoader loader(reg);
-  loader.load_all();
+  const tendril::Kind kinds[] = {tendril::Kind::Element, tendril::Kind::Interaction, tendril::Kind::Integrator,
+                                 tendril::Kind::Observer, tendril::Kind::MeshGenerator};
+  if (!args.empty()) {
+    // Load only the libraries that provide this name, so a broken unrelated plugin is no obstacle.
+    for (auto kind : kinds) {
+      const std::string lib = loader.library_for(kind, args[0]);
+      if (!lib.empty()) loader.load_library(lib);
+    }
+  } else {
+    for (auto kind : kinds) {
+      try {
+        loader.load_all(kind);
+      } catch (const tendril::PluginError& e) {
+        std::cerr << "tendril: warning: " << e.what() << "\n";
+      }
+    }
+  }
   if (args.empty()) {
     for (auto kind : {tendril::Kind::Element, tendril::Kind::Interaction, tendril::Kind::Integrator, tendril::Kind::Observer,
                       tendril::Kind::MeshGenerator}) {

@@ -111,7 +111,7 @@ void EnergyObserver::flush() {
   clock_.write([&] {
     // Folders are made when writing, not when the scene is loaded (loading writes nothing).
     make_directories(std::filesystem::path(path_).parent_path().string());
-    write_file_atomic(path_, header + body_);
+    write_file_atomic(path_, header + body_, /*durable=*/false);
   });
 }
 

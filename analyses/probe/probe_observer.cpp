@@ -99,7 +99,7 @@ void ProbeObserver::flush() {
   clock_.write([&] {
     // Folders are made when writing, not when the scene is loaded (loading writes nothing).
     make_directories(std::filesystem::path(path_).parent_path().string());
-    write_file_atomic(path_, header_ + body_);
+    write_file_atomic(path_, header_ + body_, /*durable=*/false);
   });
 }
 

@@ -161,7 +161,7 @@ void VtkObserver::observe(const Run& run, const StepInfo& info) {
     std::snprintf(step, sizeof step, "_%06d.vtu", info.step);
     const std::string file = o.stem + step;
     write_file_atomic((std::filesystem::path(folder_) / file).string(),
-                      write_vtu(make_piece(model, b, &o.reference_points), format_));
+                      write_vtu(make_piece(model, b, &o.reference_points), format_), /*durable=*/false);
     PvdEntry e{info.step, info.time, file};
     if (!o.entries.empty() && o.entries.back().step == info.step)
       o.entries.back() = e;  // the same step observed again (e.g. as the final one)
@@ -177,7 +177,7 @@ void VtkObserver::write_pvd_file(BodyOutput& o, bool force) {
   using clock = std::chrono::steady_clock;
   auto now = clock::now();
   if (!force && o.pvd_written && std::chrono::duration<double>(now - o.pvd_time).count() < 20.0 * o.pvd_cost) return;
-  write_file_atomic((std::filesystem::path(folder_) / (o.stem + ".pvd")).string(), write_pvd(o.entries));
+  write_file_atomic((std::filesystem::path(folder_) / (o.stem + ".pvd")).string(), write_pvd(o.entries), /*durable=*/false);
   o.pvd_time = clock::now();
   o.pvd_cost = std::chrono::duration<double>(o.pvd_time - now).count();
   o.pvd_written = true;

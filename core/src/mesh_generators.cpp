@@ -88,6 +88,8 @@ Mesh circle_mesh(const Params& p, double start, double angle, bool closed) {
   const double R = p.real("radius");
   const int n = int(p.integer("elements"));
   const V3 c = vec3(p.reals("center"));
+  if (norm(vec3(p.reals("normal"))) == 0) throw InputError(p.where("normal"), "the normal must not be the zero vector");
+  if (closed && n < 3) throw InputError(p.where("elements"), "a closed ring needs at least 3 elements");
   const V3 nrm = unit(vec3(p.reals("normal")));
   V3 e1, e2;
   plane_basis(nrm, e1, e2);

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "tendril/error.hpp"
+#include "tendril/so3.hpp"
 
 namespace tendril {
 
@@ -85,6 +86,24 @@ void Model::finalize() {
   state_.v.assign(num_dofs_, 0.0);
   state_.a.assign(num_dofs_, 0.0);
   state_.history.assign(bodies_.size() + interactions_.size(), {});
+  // Prescribed rotations start at their value at t = 0 (positions do so in System::set_time;
+  // rotations are applied there as increments, so their initial value is applied here).
+  std::vector<so3::Vec3> theta(n, so3::Vec3{0, 0, 0});
+  std::vector<char> rotated(n, 0);
+  for (const auto& c : constraints_) {
+    const int node = dof_node_[c.dof];
+    const int local = c.dof - node_first_dof_[node];
+    if (local >= 3 && c.value) {
+      theta[node][local - 3] += c.value->value(0.0);
+      rotated[node] = 1;
+    }
+  }
+  for (int i = 0; i < n; ++i)
+    if (rotated[i]) {
+      double* q = state_.q.data() + 4 * i;
+      const auto qn = so3::spatial_update({q[0], q[1], q[2], q[3]}, theta[i]);
+      std::copy(qn.begin(), qn.end(), q);
+    }
 }
 
 int Model::find_body(const std::string& name) const {

@@ -17,7 +17,7 @@ void make_directories(const std::string& path) {
   if (ec) throw Error("cannot create folder '" + path + "': " + ec.message());
 }
 
-void write_file_atomic(const std::string& path, const std::string& content) {
+void write_file_atomic(const std::string& path, const std::string& content, bool durable) {
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   if (fd < 0) throw Error("cannot write '" + tmp + "'");
@@ -31,7 +31,7 @@ void write_file_atomic(const std::string& path, const std::string& content) {
     }
     done += std::size_t(w);
   }
-  ::fdatasync(fd);
+  if (durable) ::fdatasync(fd);
   ::close(fd);
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     ::unlink(tmp.c_str());

@@ -30,7 +30,8 @@ int dof_index(const std::string& s) {
 }
 
 // --set key.path=value: walk maps by key and sequences by index or by an entry's name/type.
-void apply_override(YAML::Node& root, const std::string& text) {
+// Returns the override's path with list entries as indices ("bodies.0.material.E").
+std::string apply_override(YAML::Node& root, const std::string& text) {
   const auto eq = text.find('=');
   if (eq == std::string::npos || eq == 0) throw InputError({"--set " + text, 0, ""}, "expected key.path=value");
   const std::string path = text.substr(0, eq);
@@ -44,6 +45,8 @@ void apply_override(YAML::Node& root, const std::string& text) {
   std::stringstream ss(path);
   for (std::string s; std::getline(ss, s, '.');) seg.push_back(s);
   YAML::Node cur = root;
+  std::string resolved;
+  auto push = [&](const std::string& s) { resolved += (resolved.empty() ? "" : ".") + s; };
   for (std::size_t i = 0; i < seg.size(); ++i) {
     const bool last = i + 1 == seg.size();
     const std::string& k = seg[i];
@@ -56,14 +59,16 @@ void apply_override(YAML::Node& root, const std::string& text) {
         if (idx < 0 || idx >= long(cur.size()))
           throw InputError({"--set " + text, 0, path}, "index " + k + " is outside the list (size " + std::to_string(cur.size()) + ")");
         found = true;
-        if (last) { cur[std::size_t(idx)] = value; return; }
+        push(k);
+        if (last) { cur[std::size_t(idx)] = value; return resolved; }
         next = cur[std::size_t(idx)];
       } else {
         for (std::size_t j = 0; j < cur.size(); ++j) {
           const YAML::Node e = cur[j];
           if (e.IsMap() && ((e["name"] && e["name"].as<std::string>() == k) || (!e["name"] && e["type"] && e["type"].as<std::string>() == k))) {
             found = true;
-            if (last) { cur[j] = value; return; }
+            push(std::to_string(j));
+            if (last) { cur[j] = value; return resolved; }
             next = e;
             break;
           }
@@ -72,7 +77,8 @@ void apply_override(YAML::Node& root, const std::string& text) {
       if (!found) throw InputError({"--set " + text, 0, path}, "no entry '" + k + "' in this list (use an index or a name)");
       cur.reset(next);
     } else if (cur.IsMap() || cur.IsNull()) {
-      if (last) { cur[k] = value; return; }
+      push(k);
+      if (last) { cur[k] = value; return resolved; }
       YAML::Node next = cur[k];
       if (!next.IsDefined() || next.IsNull()) {
         cur[k] = YAML::Node(YAML::NodeType::Map);
@@ -83,11 +89,23 @@ void apply_override(YAML::Node& root, const std::string& text) {
       throw InputError({"--set " + text, 0, path}, "'" + k + "': the parent is a plain value, not a map or list");
     }
   }
+  return resolved;
 }
 
 struct NodeSelection {
   std::vector<int> local_nodes;  // resolved at build time
 };
+
+double number(const YAML::Node& n, const std::string& file, const std::string& key) {
+  double v = 0;
+  try {
+    v = n.as<double>();
+  } catch (const YAML::Exception&) {
+    throw InputError(at(file, n, key), "expected a number");
+  }
+  if (!std::isfinite(v)) throw InputError(at(file, n, key), "expected a finite number");
+  return v;
+}
 
 // Resolves a boundary/load entry's node selector (nodes | near | plane | all) within a body.
 std::vector<int> select_nodes(const YAML::Node& e, const Model& model, int body, const std::string& file, const std::string& key) {
@@ -113,7 +131,7 @@ std::vector<int> select_nodes(const YAML::Node& e, const Model& model, int body,
     const YAML::Node n = e["near"];
     if (!n.IsSequence() || n.size() != 3) throw InputError(at(file, n, key + ".near"), "expected a point [x, y, z]");
     double p[3];
-    for (int k = 0; k < 3; ++k) p[k] = n[k].as<double>();
+    for (int k = 0; k < 3; ++k) p[k] = number(n[k], file, key + ".near");
     nodes.push_back(model.nearest_node(p, body));
   }
   if (e["plane"]) {
@@ -123,8 +141,8 @@ std::vector<int> select_nodes(const YAML::Node& e, const Model& model, int body,
     const std::string ax = n["axis"].as<std::string>();
     const int a = ax == "x" ? 0 : ax == "y" ? 1 : ax == "z" ? 2 : -1;
     if (a < 0) throw InputError(at(file, n["axis"], key + ".plane.axis"), "axis must be x, y or z");
-    const double v = n["at"].as<double>();
-    const double tol = n["tol"] ? n["tol"].as<double>() : 1e-9;
+    const double v = number(n["at"], file, key + ".plane.at");
+    const double tol = n["tol"] ? number(n["tol"], file, key + ".plane.tol") : 1e-9;
     const auto& X = model.reference_positions();
     for (int i = b.first_node; i < b.first_node + b.num_nodes; ++i)
       if (std::fabs(X[3 * i + a] - v) <= tol) nodes.push_back(i);
@@ -132,6 +150,9 @@ std::vector<int> select_nodes(const YAML::Node& e, const Model& model, int body,
   }
   if (e["all"]) {
     ++selectors;
+    bool all = false;
+    try { all = e["all"].as<bool>(); } catch (const YAML::Exception&) { all = false; }
+    if (!all) throw InputError(at(file, e["all"], key + ".all"), "write 'all: true' to select every node of the body");
     for (int i = b.first_node; i < b.first_node + b.num_nodes; ++i) nodes.push_back(i);
   }
   if (selectors != 1) throw InputError(at(file, e, key), "give exactly one node selector: nodes, near, plane or all");
@@ -149,7 +170,10 @@ void check_keys(const YAML::Node& n, const std::set<std::string>& allowed, const
     if (!allowed.count(k)) {
       std::string known;
       for (const auto& a : allowed) known += (known.empty() ? "" : ", ") + a;
-      problems.add(at(file, it->first, key + "." + k), "unknown key '" + k + "' for " + what + "; known keys: " + known);
+      std::string msg = "unknown key '" + k + "' for " + what;
+      const std::string close = detail::closest(k, std::vector<std::string>(allowed.begin(), allowed.end()));
+      if (!close.empty()) msg += " (did you mean '" + close + "'?)";
+      problems.add(at(file, it->first, key.empty() ? k : key + "." + k), msg + "; known keys: " + known);
     }
   }
 }
@@ -158,19 +182,20 @@ std::string str_of(const YAML::Node& n) { return n && n.IsScalar() ? n.as<std::s
 
 class SceneBuilder {
  public:
-  SceneBuilder(YAML::Node root, std::string file, std::string dir, PluginLoader& plugins)
-      : root_(std::move(root)), file_(std::move(file)), dir_(std::move(dir)), plugins_(plugins) {}
+  SceneBuilder(YAML::Node root, std::string file, std::string dir, PluginLoader& plugins,
+               std::vector<std::pair<std::string, std::string>> overrides)
+      : root_(std::move(root)), file_(std::move(file)), dir_(std::move(dir)), plugins_(plugins), overrides_(std::move(overrides)) {}
 
   std::unique_ptr<LoadedScene> build(const SceneOptions& opt, bool need_run_parts, bool only_validate) {
     auto scene = std::make_unique<LoadedScene>();
     scene->file = file_;
     validate(need_run_parts);
+    for (const auto& [path, text] : overrides_) problems_.relocate(path, {"--set " + text, 0, path});
     problems_.throw_if_any();
-    if (only_validate) {
-      scene->output_dir = output_dir(opt);
-      return scene;
-    }
     scene->output_dir = output_dir(opt);
+    // Validation alone still builds everything: node selections, DOF names and the checks
+    // plugins make in their factories need the objects. Nothing runs and nothing is written.
+    (void)only_validate;
     build_model(scene->model);
     if (need_run_parts) build_run_parts(*scene);
     return scene;
@@ -378,6 +403,12 @@ class SceneBuilder {
       }
     }
     // Boundary conditions and loads need node positions, so they come after the bodies.
+    // DOFs are numbered body by body, node by node (Model::finalize does the same).
+    std::vector<int> body_first_dof(model.bodies().size(), 0);
+    for (std::size_t b = 1; b < model.bodies().size(); ++b) {
+      const Body& prev = model.bodies()[b - 1];
+      body_first_dof[b] = body_first_dof[b - 1] + prev.num_nodes * prev.element->dofs_per_node();
+    }
     for (std::size_t i = 0; i < bodies.size(); ++i) {
       const std::string key = "bodies." + std::to_string(i);
       const YAML::Node b = bodies[i];
@@ -387,9 +418,7 @@ class SceneBuilder {
         if (local >= dpn)
           throw InputError(at(file_, where, k), "'" + std::string(kDofNames[local]) + "': body '" + model.bodies()[body].name +
                                                     "' has no rotational DOFs (element '" + model.bodies()[body].element_type + "')");
-        int first = 0;
-        for (int n = 0; n < node; ++n) first += model_node_dofs(model, n);
-        return first + local;
+        return body_first_dof[body] + (node - model.bodies()[body].first_node) * dpn + local;
       };
       if (const YAML::Node list = b["boundary"]) {
         for (std::size_t j = 0; j < list.size(); ++j) {
@@ -452,13 +481,6 @@ class SceneBuilder {
     model.finalize();
   }
 
-  // DOF count of a node before Model::finalize() numbered them.
-  static int model_node_dofs(const Model& model, int node) {
-    for (const auto& b : model.bodies())
-      if (node >= b.first_node && node < b.first_node + b.num_nodes) return b.element->dofs_per_node();
-    return 3;
-  }
-
   void build_run_parts(LoadedScene& scene) {
     const auto& reg = plugins_.registry();
     const YAML::Node integ = root_["integrator"];
@@ -487,6 +509,7 @@ class SceneBuilder {
   PluginLoader& plugins_;
   Problems problems_;
   std::map<std::string, Params> params_;
+  std::vector<std::pair<std::string, std::string>> overrides_;  // resolved path, --set text
 };
 
 YAML::Node parse(const std::string& text, const std::string& name) {
@@ -500,9 +523,15 @@ YAML::Node parse(const std::string& text, const std::string& name) {
 std::unique_ptr<LoadedScene> load(const std::string& text, const std::string& name, const std::string& dir, const SceneOptions& opt,
                                   PluginLoader& plugins, bool need_run_parts, bool only_validate) {
   YAML::Node root = parse(text, name);
-  for (const auto& o : opt.overrides) apply_override(root, o);
-  SceneBuilder b(root, name, dir, plugins);
-  return b.build(opt, need_run_parts, only_validate);
+  std::vector<std::pair<std::string, std::string>> applied;
+  for (const auto& o : opt.overrides) applied.emplace_back(apply_override(root, o), o);
+  SceneBuilder b(root, name, dir, plugins, applied);
+  try {
+    return b.build(opt, need_run_parts, only_validate);
+  } catch (const YAML::Exception& e) {
+    // A conversion the validation did not foresee: still an input error with its line.
+    throw InputError({name, e.mark.line >= 0 ? e.mark.line + 1 : 0, ""}, "unexpected value: " + e.msg);
+  }
 }
 
 }  // namespace

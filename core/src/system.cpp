@@ -138,11 +138,9 @@ void System::rebuild_pattern() {
         for (int j = 0; j < m; ++j) {
           const int J = model_.equation(map.dof[d0 + j]);
           if (J < 0) continue;
-          if (I < J || (I == J && i <= j)) {
-            // Same DOF twice in one group (I == J, i != j) would double count; keep one.
-            if (I == J && i != j) continue;
-            pos[i * m + j] = K_.find(I, J);
-          }
+          // Upper triangle only: the mirrored local entry (I > J) is the same number. A node
+          // listed twice in a group maps several local entries onto one slot, all added.
+          if (I <= J) pos[i * m + j] = K_.find(I, J);
         }
       }
     }

@@ -5,6 +5,17 @@
 
 namespace tendril::detail {
 
+void Problems::relocate(const std::string& key, const SourceLocation& to) {
+  for (auto& e : errors_) {
+    const std::string& k = e.where().key;
+    if (k == key || k.compare(0, key.size() + 1, key + ".") == 0) {
+      SourceLocation w = to;
+      w.key = k;
+      e = InputError(w, e.reason());
+    }
+  }
+}
+
 void Problems::throw_if_any() const {
   if (errors_.empty()) return;
   std::string rest;
@@ -71,22 +82,37 @@ std::string describe(const ParamSpec& s) {
   return d;
 }
 
+}  // namespace
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> d(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) d[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t prev = d[0];
+    d[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t cur = d[j];
+      d[j] = std::min({d[j] + 1, d[j - 1] + 1, prev + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      prev = cur;
+    }
+  }
+  return d[b.size()];
+}
+
+std::string closest(const std::string& key, const std::vector<std::string>& candidates) {
+  std::string best;
+  std::size_t bd = 3;
+  for (const auto& c : candidates) {
+    const auto d = edit_distance(key, c);
+    if (d < bd) { bd = d; best = c; }
+  }
+  return best;
+}
+
+namespace {
+
 // Closest known key by edit distance, for "did you mean".
 std::string suggestion(const std::string& key, const Schema& schema, const std::string& prefix) {
-  auto dist = [](const std::string& a, const std::string& b) {
-    std::vector<std::size_t> d(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) d[j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-      std::size_t prev = d[0];
-      d[0] = i;
-      for (std::size_t j = 1; j <= b.size(); ++j) {
-        const std::size_t cur = d[j];
-        d[j] = std::min({d[j] + 1, d[j - 1] + 1, prev + (a[i - 1] == b[j - 1] ? 0 : 1)});
-        prev = cur;
-      }
-    }
-    return d[b.size()];
-  };
   std::string best;
   std::size_t bd = 3;
   for (const auto& s : schema.specs()) {
@@ -96,7 +122,7 @@ std::string suggestion(const std::string& key, const Schema& schema, const std::
       local = local.substr(prefix.size() + 1);
     }
     local = local.substr(0, local.find('.'));
-    const auto d = dist(key, local);
+    const auto d = edit_distance(key, local);
     if (d < bd) { bd = d; best = local; }
   }
   return best;
@@ -219,7 +245,7 @@ void read_value(const YAML::Node& n, const ParamSpec& s, const std::string& file
 
 void walk(const YAML::Node& node, const Schema& schema, const std::set<std::string>& reserved, const std::string& file,
           const std::string& scene_prefix, const std::string& param_prefix, const std::string& what, Params& out,
-          Problems& problems) {
+          Problems& problems, std::set<std::string>& seen) {
   for (auto it = node.begin(); it != node.end(); ++it) {
     const std::string key = it->first.as<std::string>();
     if (param_prefix.empty() && reserved.count(key)) continue;
@@ -227,12 +253,13 @@ void walk(const YAML::Node& node, const Schema& schema, const std::set<std::stri
     const std::string skey = join(scene_prefix, key);
     const YAML::Node value = it->second;
     if (const ParamSpec* spec = schema.find(pname)) {
+      seen.insert(pname);  // present, even if invalid: not also "missing"
       read_value(value, *spec, file, skey, out, problems);
     } else if (schema.has_group(pname)) {
       if (!value.IsMap()) {
         problems.add(at(file, value, skey), "expected a map of keys (" + known_keys(schema, pname) + ")");
       } else {
-        walk(value, schema, reserved, file, skey, pname, what, out, problems);
+        walk(value, schema, reserved, file, skey, pname, what, out, problems, seen);
       }
     } else {
       std::string msg = "unknown key '" + key + "' for " + what;
@@ -254,9 +281,10 @@ Params read_params(const YAML::Node& node, const Schema& schema, const std::set<
     problems.add(at(file, node, prefix), "expected a map of keys for " + what);
     return p;
   }
-  walk(node, schema, reserved, file, prefix, "", what, p, problems);
+  std::set<std::string> seen;
+  walk(node, schema, reserved, file, prefix, "", what, p, problems, seen);
   for (const auto& s : schema.specs()) {
-    if (p.has(s.name)) continue;
+    if (p.has(s.name) || seen.count(s.name)) continue;
     if (s.default_value) {
       p.set(s.name, *s.default_value, at(file, node, join(prefix, s.name)));
     } else if (s.is_required()) {

@@ -5,8 +5,11 @@
 
 namespace tendril {
 
-// Writes `content` to `path` atomically (temp file in the same folder, fsync, rename).
-void write_file_atomic(const std::string& path, const std::string& content);
+// Writes `content` to `path` atomically (temp file in the same folder, rename): a reader, or a
+// run that crashes, never leaves a half-written file. `durable` also syncs the data to disk
+// before the rename (survives a power loss; costs milliseconds: use it for checkpoints and
+// summaries, not for every frame of a series).
+void write_file_atomic(const std::string& path, const std::string& content, bool durable = true);
 // Creates a folder and its parents; throws Error with the path on failure.
 void make_directories(const std::string& path);
 // Formats a double with full round-trip precision (17 significant digits, shortest form).

@@ -35,7 +35,8 @@ struct LoadedScene {
 };
 
 // Parses, validates (collecting all errors into one InputError) and builds a scene.
-// `only_validate` stops after validation (for `tendril check`).
+// `only_validate` (for `tendril check`) builds every object, so plugin factories' own checks
+// run too, but nothing runs and nothing is written.
 std::unique_ptr<LoadedScene> load_scene(const std::string& path, const SceneOptions& options,
                                         PluginLoader& plugins, bool only_validate = false);
 // Same from text; `name` stands in for the file name in messages.

@@ -42,7 +42,8 @@ class System {
   std::vector<double> residual() const;                                // f_ext - g
   // Full internal force over all DOFs (reactions at constrained DOFs are -g there + loads).
   const std::vector<double>& internal_force_all_dofs() const { return g_all_; }
-  // Tangent dg/dq over free equations (upper triangle), valid after evaluate(true).
+  // Tangent dg/dq over free equations (upper triangle), valid after evaluate(true);
+  // evaluate(false) leaves it as it was.
   const SparseMatrix& tangent() const { return K_; }
   // Mass matrix in the same pattern (elements' mass()); assembled on demand.
   const SparseMatrix& mass();
