@@ -59,7 +59,7 @@ bodies:
   system.set_time(1.0);
   std::printf("level %d: %d nodes, %d equations; %s\n", level, model.num_nodes(), system.num_equations(),
               tendril::LinearSolver::backend_description().c_str());
-  std::printf("model build (mesh, shape tables, colouring): %.3f s\n", t_build);
+  std::printf("model build (mesh, shape tables, parallel split): %.3f s\n", t_build);
   std::vector<double> dq;
   for (int r = 0; r < repeats; ++r) {
     NullSink null;
