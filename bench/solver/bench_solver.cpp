@@ -206,6 +206,15 @@ void BM_EigenSimplicialLdltFactorize(benchmark::State& state) {
   state.counters["nnz_L"] = double(ldlt.matrixL().nestedExpression().nonZeros());
 }
 
+void BM_EigenSimplicialLdltAnalyzePattern(benchmark::State& state) {
+  const auto A = eigen_view(matrix());
+  for (auto _ : state) {
+    EigenLdlt ldlt;
+    ldlt.analyzePattern(A);
+    benchmark::DoNotOptimize(&ldlt);
+  }
+}
+
 void BM_EigenSimplicialLdltCompute(benchmark::State& state) {
   const auto A = eigen_view(matrix());
   for (auto _ : state) {
@@ -230,6 +239,7 @@ BENCHMARK(BM_CholmodAnalyze)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CholmodSupernodalFactorize)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CholmodSolve)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EigenSimplicialLdltFactorize)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_EigenSimplicialLdltAnalyzePattern)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EigenSimplicialLdltCompute)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EigenSimplicialLdltSolve)->Unit(benchmark::kMillisecond);
 
