@@ -15,7 +15,7 @@ int main(int argc, char** argv) {
   std::printf("# pinched cylinder, quadrature %d; reference 1.8248e-5\n# n_axial n_around dofs w_load w/ref\n", quadrature);
   for (int n : {8, 16, 32, 48}) {
     const double L = 600;
-    auto f = [](double v) { return std::to_string(v); };
+    auto f = [](double v) { return tendril::format_double(v); };
     std::string s = "bodies:\n  - name: cyl\n    element: loop_shell\n"
                     "    mesh: {generator: cylinder_patch, radius: 300, length: 600, opening: 360, elements: [" +
                     std::to_string(n) + ", " + std::to_string(2 * n) + "]}\n"

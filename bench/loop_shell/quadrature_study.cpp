@@ -28,7 +28,7 @@ class NullSink : public tendril::LocalSink {
 
 std::string plate(int n, int q, bool clamped) {
   const double dx = 1.0 / n;
-  auto f = [](double v) { return std::to_string(v); };
+  auto f = [](double v) { return tendril::format_double(v); };
   std::string s = "bodies:\n  - name: plate\n    element: loop_shell\n"
                   "    mesh: {generator: rectangle, size: [1, 1], elements: [" + std::to_string(n) + ", " + std::to_string(n) + "]}\n"
                   "    material: {E: 1.0e6, nu: 0.3}\n    thickness: 0.01\n    quadrature: " + std::to_string(q) +

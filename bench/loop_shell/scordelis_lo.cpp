@@ -15,7 +15,7 @@ int main(int argc, char** argv) {
   std::printf("# Scordelis-Lo roof, quadrature %d; reference 0.3024\n# n  dofs  w_free_edge  w/0.3024\n", quadrature);
   for (int n : {4, 8, 16, 32}) {
     const double L = 50;
-    auto f = [](double v) { return std::to_string(v); };
+    auto f = [](double v) { return tendril::format_double(v); };
     std::string s = "bodies:\n  - name: roof\n    element: loop_shell\n"
                     "    mesh: {generator: cylinder_patch, radius: 25, length: 50, opening: 80, elements: [" +
                     std::to_string(n) + ", " + std::to_string(n) + "]}\n"

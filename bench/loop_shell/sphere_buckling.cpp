@@ -18,8 +18,8 @@ int negative_pivots(int level, double R_over_h, double p) {
   const double R = 1.0, h = R / R_over_h, E = 1.0e7, nu = 0.3;
   std::string s = "bodies:\n  - name: sphere\n    element: loop_shell\n"
                   "    mesh: {generator: icosphere, radius: 1.0, level: " + std::to_string(level) + "}\n"
-                  "    material: {E: " + std::to_string(E) + ", nu: " + std::to_string(nu) + "}\n"
-                  "    thickness: " + std::to_string(h) + "\n    pressure: " + std::to_string(p) + "\n" +
+                  "    material: {E: " + tendril::format_double(E) + ", nu: " + tendril::format_double(nu) + "}\n"
+                  "    thickness: " + tendril::format_double(h) + "\n    pressure: " + tendril::format_double(p) + "\n" +
                   shell_test::sphere_supports(R);
   shell_test::ShellModel m(s);
   m.system->solver().set_kind(tendril::Factorization::LDLT);

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include <tendril/output.hpp>
 #include <tendril/plugin_loader.hpp>
 #include <tendril/registry.hpp>
 #include <tendril/scene.hpp>
@@ -62,7 +63,7 @@ inline double norm(const std::array<double, 3>& p) { return std::sqrt(p[0] * p[0
 // origin without touching its symmetric deformations: the poles keep x and y, the xz mirror
 // plane keeps y, and the node on the 2-fold axis at azimuth 18 degrees on the equator keeps z.
 inline std::string sphere_supports(double R) {
-  const auto f = [](double v) { return std::to_string(v); };
+  const auto f = [](double v) { return tendril::format_double(v); };
   return "    boundary:\n"
          "      - {near: [0, 0, " + f(R) + "], fix: [ux, uy]}\n"
          "      - {near: [0, 0, " + f(-R) + "], fix: [ux, uy]}\n"

@@ -16,7 +16,7 @@ namespace {
 
 std::string clamped_plate(int n, double L, double E, double nu, double h, double q) {
   const double dx = L / n;
-  auto f = [](double v) { return std::to_string(v); };
+  auto f = [](double v) { return tendril::format_double(v); };
   std::string s = "bodies:\n"
                   "  - name: plate\n"
                   "    element: loop_shell\n"
@@ -73,7 +73,7 @@ TEST(CantileverStrip, InPlaneBendingWithFreeEdgesConvergesToBeamTheory) {
   std::vector<double> w_n;
   for (int n : {16, 32, 64}) {
     const double dx = L / n;
-    auto f = [](double v) { return std::to_string(v); };
+    auto f = [](double v) { return tendril::format_double(v); };
     ShellModel m("bodies:\n  - name: strip\n    element: loop_shell\n"
                  "    mesh: {generator: rectangle, size: [1, 0.1], elements: [" + std::to_string(n) + ", " +
                  std::to_string(n / 8) + "]}\n"
@@ -103,7 +103,7 @@ TEST(SimplySupportedPlate, CentreDeflectionConvergesToNavierSolution) {
   std::vector<double> err, w_n;
   for (int n : {8, 16, 32}) {
     const double dx = L / n;
-    auto f = [](double v) { return std::to_string(v); };
+    auto f = [](double v) { return tendril::format_double(v); };
     std::string s = "bodies:\n  - name: plate\n    element: loop_shell\n"
                     "    mesh: {generator: rectangle, size: [1, 1], elements: [" + std::to_string(n) + ", " +
                     std::to_string(n) + "]}\n"
@@ -139,7 +139,7 @@ TEST(SimplySupportedStrip, FreeEdgesAllowAnticlasticBending) {
   std::vector<double> ratio;
   for (int n : {16, 32}) {
     const double dx = L / n;
-    auto f = [](double v) { return std::to_string(v); };
+    auto f = [](double v) { return tendril::format_double(v); };
     ShellModel m("bodies:\n  - name: strip\n    element: loop_shell\n"
                  "    mesh: {generator: rectangle, size: [1, 0.1], elements: [" + std::to_string(n) + ", " +
                  std::to_string(n / 10 + 2) + "]}\n"

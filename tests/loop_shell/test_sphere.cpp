@@ -16,9 +16,9 @@ std::string sphere_scene(int level, double R, double E, double nu, double h, con
   return "bodies:\n"
          "  - name: sphere\n"
          "    element: loop_shell\n"
-         "    mesh: {generator: icosphere, radius: " + std::to_string(R) + ", level: " + std::to_string(level) + "}\n"
-         "    material: {E: " + std::to_string(E) + ", nu: " + std::to_string(nu) + "}\n"
-         "    thickness: " + std::to_string(h) + "\n" + extra + shell_test::sphere_supports(R);
+         "    mesh: {generator: icosphere, radius: " + tendril::format_double(R) + ", level: " + std::to_string(level) + "}\n"
+         "    material: {E: " + tendril::format_double(E) + ", nu: " + tendril::format_double(nu) + "}\n"
+         "    thickness: " + tendril::format_double(h) + "\n" + extra + shell_test::sphere_supports(R);
 }
 
 }  // namespace
@@ -63,7 +63,7 @@ TEST(ClosedSphere, ShrunkReferenceIsStressFreeAndScaled) {
     const double R = 0.5;
     ShellModel m(sphere_scene(2, R, 1.0e6, 0.35, 0.01,
                               "    reference_scale: {type: ramp, t0: 0, t1: 1, value0: 1, value1: " +
-                                  std::to_string(s) + "}\n"));
+                                  tendril::format_double(s) + "}\n"));
     const auto X = m.model.reference_positions();
     for (int step = 1; step <= 10; ++step) m.newton(0.1 * step, 1e-11, R);
     const auto& x = m.model.state().x;
