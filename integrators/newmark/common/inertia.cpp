@@ -1,7 +1,7 @@
 #include "inertia.hpp"
 
 #include <cmath>
-#include <map>
+#include <algorithm>
 #include <string>
 
 #include <tendril/error.hpp>
@@ -16,9 +16,10 @@ namespace {
 // nodes with constrained rotations still get their whole inertia).
 class MassCollector final : public LocalSink {
  public:
-  MassCollector(const Model& model, const Body& body, std::map<std::pair<int, int>, double>& trans,
-                std::map<int, Eigen::Matrix3d>& rot)
-      : model_(model), body_(body), trans_(trans), rot_(rot) {
+  struct Triplet { int I, J; double m; };
+  MassCollector(const Model& model, const Body& body, std::vector<Triplet>& trans, std::vector<Eigen::Matrix3d>& rot,
+                std::vector<char>& has_rot)
+      : model_(model), body_(body), trans_(trans), rot_(rot), has_rot_(has_rot) {
     request_.energy = false;
     request_.force = false;
     request_.tangent = true;
@@ -42,9 +43,10 @@ class MassCollector final : public LocalSink {
         if (!ri && !rj) {
           const int I = model_.equation(di), J = model_.equation(dj);
           if (I < 0 || J < 0 || I > J || (I == J && i > j)) continue;  // symmetric: upper once
-          trans_[{I, J}] += v;
+          trans_.push_back({I, J, v});
         } else if (ri && rj && ni == nj) {
-          rot_.try_emplace(ni, Eigen::Matrix3d::Zero()).first->second(li - 3, lj - 3) += v;
+          rot_[ni](li - 3, lj - 3) += v;
+          has_rot_[ni] = 1;
         } else {
           throw Error("body '" + body_.name + "': its mass matrix couples " +
                       std::string(ri && rj ? "rotations of different nodes" : "rotations with translations") +
@@ -57,8 +59,9 @@ class MassCollector final : public LocalSink {
  private:
   const Model& model_;
   const Body& body_;
-  std::map<std::pair<int, int>, double>& trans_;
-  std::map<int, Eigen::Matrix3d>& rot_;
+  std::vector<Triplet>& trans_;
+  std::vector<Eigen::Matrix3d>& rot_;
+  std::vector<char>& has_rot_;
   std::vector<int> dofs_;
 };
 
@@ -66,25 +69,32 @@ class MassCollector final : public LocalSink {
 
 void Inertia::assemble(System& sys) {
   const Model& model = sys.model();
-  std::map<std::pair<int, int>, double> trans;
-  std::map<int, Eigen::Matrix3d> rot;
+  std::vector<MassCollector::Triplet> trans;
+  std::vector<Eigen::Matrix3d> rot(model.num_nodes(), Eigen::Matrix3d::Zero());
+  std::vector<char> has_rot(model.num_nodes(), 0);
   const StateView view = model.view();
   for (const Body& b : model.bodies()) {
     if (!b.element->has_mass()) continue;
-    MassCollector sink(model, b, trans, rot);
+    MassCollector sink(model, b, trans, rot, has_rot);
     b.element->mass(view, sink);
   }
+  // Merge duplicates (shared nodes): sort by (I, J) and sum.
+  std::sort(trans.begin(), trans.end(), [](const auto& a, const auto& b) { return a.I != b.I ? a.I < b.I : a.J < b.J; });
   entries_.clear();
-  for (const auto& [ij, m] : trans) entries_.push_back({ij.first, ij.second, m});
+  for (const auto& t : trans) {
+    if (!entries_.empty() && entries_.back().I == t.I && entries_.back().J == t.J) entries_.back().m += t.m;
+    else entries_.push_back({t.I, t.J, t.m});
+  }
   pattern_id_ = 0;
   rot_.clear();
-  for (const auto& [node, Ms] : rot) {
+  for (int node = 0; node < model.num_nodes(); ++node) {
+    if (!has_rot[node]) continue;
     RotationalNode r;
     r.node = node;
     r.dof0 = model.node_first_dof(node) + 3;
     for (int k = 0; k < 3; ++k) r.eq[k] = model.equation(r.dof0 + k);
     const Eigen::Matrix3d R = rotation_matrix(model.state().q.data() + 4 * node);
-    const Eigen::Matrix3d S = 0.5 * (Ms + Ms.transpose());
+    const Eigen::Matrix3d S = 0.5 * (rot[node] + rot[node].transpose());
     r.J = R.transpose() * S * R;
     rot_.push_back(r);
   }
