@@ -7,6 +7,9 @@
 //   damped    u(t) = v0/omega_d exp(-zeta t) sin(omega_d t), omega_d = sqrt(1 - zeta^2).
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <vector>
 #include <numbers>
 #include <string>
 
@@ -122,6 +125,32 @@ TEST(NewmarkOscillator, StiffnessProportionalDampingMatchesTheDecay) {
                         ", adaptive: false, damping: {stiffness: 0.1}",
                         "damped_stiffness");
   expect_damped(path, 0.05);
+}
+
+TEST(NewmarkOscillator, DampingWorkAccountsForTheLostEnergy) {
+  // dynamics.csv: kinetic + internal + damping work stays at the initial energy m v0^2 / 2
+  // (trapezoidal work of C v over each step is exact for CAA on a linear system).
+  run("t_end: " + str(10 * pi) + ", dt: " + str(2 * pi / 100) + ", adaptive: false, damping: {mass: 0.1}", "damping_work");
+  std::ifstream in(test_dir("damping_work") + "/dynamics.csv");
+  std::string line;
+  std::getline(in, line);
+  const double E0 = 0.5 * v0 * v0;
+  double worst = 0, last_work = 0, last_energy = 0;
+  while (std::getline(in, line)) {
+    std::vector<double> c;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) c.push_back(std::stod(cell));
+    ASSERT_EQ(c.size(), 10u);
+    const double kinetic = c[4], internal = c[5], work_damping = c[7];
+    worst = std::max(worst, std::abs(kinetic + internal + work_damping - E0) / E0);
+    last_work = work_damping;
+    last_energy = kinetic + internal;
+  }
+  std::printf("damping work %.4e of E0 = %.4e dissipated (energy left %.4e); max balance error %.2e\n", last_work, E0,
+              last_energy, worst);
+  // zeta = a0 / (2 omega) = 0.05: after 5 periods the energy is down by about exp(-2 zeta t) = 0.043.
+  EXPECT_NEAR(last_energy / E0, std::exp(-2 * 0.05 * 10 * pi), 0.01);
+  EXPECT_LT(worst, 1e-8);
 }
 
 }  // namespace

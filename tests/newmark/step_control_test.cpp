@@ -160,6 +160,14 @@ TEST(NewmarkStepControl, ResumedRunContinuesToTheBit) {
   EXPECT_EQ(run_a->steps[40].dt, run_c->steps.back().dt);
 }
 
+TEST(NewmarkStepControl, WallTimeStopsWithACheckpoint) {
+  Scene s(rod("dt: 0.01, adaptive: false, wall_time: 1.0e-9"));
+  auto run = s.run(test_dir("wall_time"));
+  EXPECT_EQ(run->stats().stop_reason, "wall_time reached");
+  EXPECT_EQ(run->steps.size(), 1u);  // the limit has passed before the first step
+  EXPECT_TRUE(std::filesystem::exists(test_dir("wall_time") + "/checkpoint.txt"));
+}
+
 TEST(NewmarkStepControl, ResumeChecksTheCheckpointAgainstTheScene) {
   Scene a(rod("dt: 0.01, max_steps: 2"));
   a.run(test_dir("resume_mismatch"));
