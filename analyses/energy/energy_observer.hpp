@@ -10,7 +10,7 @@
 
 #include <tendril/run.hpp>
 
-#include "flush_clock.hpp"
+#include <tendril/flush_clock.hpp>
 
 namespace tendril::analyses {
 

@@ -8,7 +8,7 @@
 
 #include <tendril/run.hpp>
 
-#include "flush_clock.hpp"
+#include <tendril/flush_clock.hpp>
 
 namespace tendril::analyses {
 

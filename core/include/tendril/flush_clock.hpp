@@ -1,12 +1,12 @@
 #pragma once
-// Decides when a growing table is rewritten. The whole file is rewritten atomically each time
+// Decides when a growing output file (a CSV series, a PVD collection) is rewritten. The whole file is rewritten atomically each time
 // (so a reader or a crash never sees half a row), which costs O(size); rewriting after every
 // step would make a long run O(steps^2). So: at most once per `min_interval` seconds of wall
 // time, and never more often than keeps rewriting under ~10% of the wall time.
 #include <chrono>
 #include <functional>
 
-namespace tendril::analyses {
+namespace tendril {
 
 class FlushClock {
  public:
@@ -38,4 +38,4 @@ class FlushClock {
   clock::time_point last_write_{};
 };
 
-}  // namespace tendril::analyses
+}  // namespace tendril
