@@ -153,4 +153,47 @@ TEST(NewmarkOscillator, DampingWorkAccountsForTheLostEnergy) {
   EXPECT_LT(worst, 1e-8);
 }
 
+TEST(NewmarkBasics, ConstantForceOnAFreeBodyIsExact) {
+  // A free bar pushed by equal forces at both ends translates rigidly with a = F/m; Newmark is
+  // exact for constant acceleration at any step, once a0 is taken from the equation of motion.
+  // m = rho A L / 2 = 0.5 per node, F = 2 N: a = 4 m/s^2, u(t) = 2 t^2.
+  Scene s(R"(
+bodies:
+  - name: bar
+    element: truss
+    mesh: {generator: explicit, nodes: [[0, 0, 0], [1, 0, 0]], cells: [[0, 1]]}
+    material: {E: 100, density: 1.0}
+    section: {A: 1.0}
+    loads:
+      - {nodes: [0, 1], force: [0, 2, 0]}
+integrator: {type: newmark, dt: 0.25, t_end: 2, adaptive: false}
+)");
+  double worst = 0;
+  s.run(test_dir("constant_force"), [&](const tendril::Model& m, const tendril::StepInfo& info) {
+    const double t = info.time;
+    for (int n = 0; n < 2; ++n) {
+      worst = std::max(worst, std::abs(m.state().x[3 * n + 1] - 2 * t * t));
+      worst = std::max(worst, std::abs(m.state().v[3 * n + 1] - 4 * t));
+      worst = std::max(worst, std::abs(m.state().a[3 * n + 1] - 4));
+    }
+  });
+  EXPECT_LT(worst, 1e-12);
+}
+
+TEST(NewmarkBasics, ModifiedNewtonFactorizesOncePerStep) {
+  // On the linear oscillator one correction with the step's first factorization solves the
+  // step; modified Newton must give the full-Newton trajectory with one factorization per step
+  // (plus the initial acceleration's).
+  const std::string common = "t_end: " + str(4 * pi) + ", dt: " + str(2 * pi / 40) + ", adaptive: false";
+  Scene full(scene(common));
+  auto run_full = full.run(test_dir("newton_full"));
+  Scene modified(scene(common + ", newton: modified"));
+  auto run_mod = modified.run(test_dir("newton_modified"));
+  const int steps = run_mod->stats().steps;
+  EXPECT_EQ(steps, 80);
+  EXPECT_EQ(run_mod->stats().factorizations, steps + 1);
+  EXPECT_GT(run_full->stats().factorizations, run_mod->stats().factorizations);
+  EXPECT_NEAR(modified.model().state().x[3], full.model().state().x[3], 1e-9 * v0);
+}
+
 }  // namespace
