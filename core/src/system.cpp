@@ -148,7 +148,6 @@ void System::rebuild_pattern() {
   M_ = K_;
   M_.set_zero();
   work_ = K_;
-  mass_valid_ = false;
   assembly_->versions.clear();
   for (auto* c : contribs) assembly_->versions.push_back(c->topology_version());
 }
@@ -202,7 +201,8 @@ bool System::has_mass() const {
 
 const SparseMatrix& System::mass() {
   if (assembly_->versions.empty()) rebuild_pattern();
-  if (mass_valid_ && M_.pattern_id == K_.pattern_id) return M_;
+  // Reassembled on every call: a beam's rotary inertia follows its current triads and growth
+  // changes masses, so a cached matrix would go stale.
   ScopedTimer t(timers_, "assembly");
   M_ = K_;
   M_.set_zero();
@@ -218,7 +218,6 @@ const SparseMatrix& System::mass() {
     ScatterSink sink(assembly_->maps[b], nullptr, M_.value.data(), &dummy, req);
     el.mass(view, sink);
   }
-  mass_valid_ = true;
   return M_;
 }
 

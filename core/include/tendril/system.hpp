@@ -45,7 +45,8 @@ class System {
   // Tangent dg/dq over free equations (upper triangle), valid after evaluate(true);
   // evaluate(false) leaves it as it was.
   const SparseMatrix& tangent() const { return K_; }
-  // Mass matrix in the same pattern (elements' mass()); assembled on demand.
+  // Mass matrix in the same pattern (elements' mass()), assembled at the current state on
+  // every call (rotary inertia follows the triads; growth changes masses).
   const SparseMatrix& mass();
   bool has_mass() const;
   // A matrix with the tangent's pattern (for integrators forming K + c M).
@@ -81,7 +82,6 @@ class System {
   std::vector<std::pair<std::string, double>> energy_parts_;
   std::unique_ptr<Assembly> assembly_;
   int pattern_rebuilds_ = 0;
-  bool mass_valid_ = false;
 };
 
 }  // namespace tendril
