@@ -226,7 +226,8 @@ void BM_EigenSimplicialLdltCompute(benchmark::State& state) {
 
 void BM_EigenSimplicialLdltSolve(benchmark::State& state) {
   const auto A = eigen_view(matrix());
-  EigenLdlt ldlt(A);
+  // Factorized once for all repetitions (each repetition calls this function again).
+  static const EigenLdlt ldlt(A);
   const Eigen::Map<const Eigen::VectorXd> b(rhs().data(), A.rows());
   Eigen::VectorXd x(A.rows());
   for (auto _ : state) {
