@@ -265,20 +265,12 @@ void ExplicitIntegrator::run(Run& run) {
   };
 
   if (!c.resume_from.empty()) {
-    const dynamics::Checkpoint cp = dynamics::read_checkpoint(c.resume_from, model);
-    if (cp.integrator != "explicit")
-      throw Error("resume_from " + c.resume_from + ": written by the '" + cp.integrator + "' integrator, not explicit");
-    sys.restore(cp.state);
-    auto get = [&](const char* k) {
-      auto it = cp.scalars.find(k);
-      if (it == cp.scalars.end()) throw Error("resume_from " + c.resume_from + ": no '" + k + "' entry");
-      return it->second;
-    };
-    h = get("h_next");
-    accepted = int(get("steps"));
-    work.external = get("work_external");
-    work.damping = get("work_damping");
-    damping = get("damping_mass");
+    const dynamics::Resumed r = dynamics::resume_from_checkpoint(c.resume_from, "explicit", sys);
+    h = r.h_next;
+    accepted = r.steps;
+    work.external = r.work_external;
+    work.damping = r.work_damping;
+    damping = r.damping_mass;
     sys.evaluate(false);
     ex.assemble_inertia();
   } else {

@@ -31,21 +31,13 @@ void NewmarkIntegrator::run(Run& run) {
 
   // --- the initial state: fresh (initial velocities, a0 from the equation of motion) or resumed ---
   if (!c.resume_from.empty()) {
-    const dynamics::Checkpoint cp = dynamics::read_checkpoint(c.resume_from, model);
-    if (cp.integrator != "newmark")
-      throw Error("resume_from " + c.resume_from + ": written by the '" + cp.integrator + "' integrator, not newmark");
-    sys.restore(cp.state);
-    auto get = [&](const char* k) {
-      auto it = cp.scalars.find(k);
-      if (it == cp.scalars.end()) throw Error("resume_from " + c.resume_from + ": no '" + k + "' entry");
-      return it->second;
-    };
-    h = get("h_next");
-    accepted = int(get("steps"));
-    work.external = get("work_external");
-    work.damping = get("work_damping");
-    damping_mass = get("damping_mass");
-    if (get("solver_ldlt") != 0.0) sys.solver().set_kind(Factorization::LDLT);
+    const dynamics::Resumed r = dynamics::resume_from_checkpoint(c.resume_from, "newmark", sys);
+    h = r.h_next;
+    accepted = r.steps;
+    work.external = r.work_external;
+    work.damping = r.work_damping;
+    damping_mass = r.damping_mass;
+    if (r.solver_ldlt) sys.solver().set_kind(Factorization::LDLT);
     run.log("newmark: resumed from " + c.resume_from + " at t = " + num(model.state().t) + ", step " +
             std::to_string(accepted));
     sys.evaluate(true);

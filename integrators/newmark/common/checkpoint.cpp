@@ -92,4 +92,27 @@ Checkpoint read_checkpoint(const std::string& path, const Model& model) {
   return c;
 }
 
+Resumed resume_from_checkpoint(const std::string& path, const std::string& integrator, System& sys) {
+  const Checkpoint cp = read_checkpoint(path, sys.model());
+  if (cp.integrator != integrator)
+    throw Error("resume_from " + path + ": written by the '" + cp.integrator + "' integrator, not " + integrator);
+  sys.restore(cp.state);
+  auto get = [&](const char* k, bool required = true) {
+    auto it = cp.scalars.find(k);
+    if (it == cp.scalars.end()) {
+      if (required) throw Error("resume_from " + path + ": no '" + k + "' entry");
+      return 0.0;
+    }
+    return it->second;
+  };
+  Resumed r;
+  r.h_next = get("h_next");
+  r.steps = int(get("steps"));
+  r.work_external = get("work_external");
+  r.work_damping = get("work_damping");
+  r.damping_mass = get("damping_mass");
+  r.solver_ldlt = get("solver_ldlt", false) != 0.0;
+  return r;
+}
+
 }  // namespace tendril::dynamics

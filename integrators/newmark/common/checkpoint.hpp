@@ -7,6 +7,7 @@
 #include <string>
 
 #include <tendril/model.hpp>
+#include <tendril/system.hpp>
 
 namespace tendril::dynamics {
 
@@ -20,5 +21,16 @@ void write_checkpoint(const std::string& path, const Checkpoint& c, const Model&
 // Reads and checks it against the model's layout (node and DOF counts); throws Error naming
 // the file on any mismatch or damage.
 Checkpoint read_checkpoint(const std::string& path, const Model& model);
+
+// What a resumed run continues with, read from a checkpoint written by `integrator`.
+struct Resumed {
+  double h_next = 0.0;
+  int steps = 0;
+  double work_external = 0.0, work_damping = 0.0, damping_mass = 0.0;
+  bool solver_ldlt = false;
+};
+// Restores the checkpoint's state into `sys` and returns the integrator's counters; throws
+// Error naming the file if it belongs to another integrator or lacks an entry.
+Resumed resume_from_checkpoint(const std::string& path, const std::string& integrator, System& sys);
 
 }  // namespace tendril::dynamics
