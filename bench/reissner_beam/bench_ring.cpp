@@ -186,7 +186,7 @@ void BM_NewtonIteration(benchmark::State& state) {
     }
     ring.iterate();
   }
-  state.SetLabel(kind == Factorization::Cholesky ? "Cholesky (supernodal)" : "LDL^T (simplicial)");
+  state.SetLabel(kind == Factorization::Cholesky ? "Cholesky (LL^T, CHOLMOD chooses simplicial here)" : "LDL^T (simplicial)");
   const double n = double(state.iterations());
   for (const char* phase : {"assembly", "factorization", "solve"})
     state.counters[std::string(phase) + "_ms"] = ring.timers.get(phase) * 1e3 / n;

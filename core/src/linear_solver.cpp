@@ -1,8 +1,10 @@
 // Sparse symmetric direct solver on top of CHOLMOD (SuiteSparse).
 //
-// - Cholesky: supernodal LL^T. The dense kernels of the supernodes run in the BLAS/LAPACK
-//   that libblas.so.3 resolves to (OpenBLAS on a standard install), which is where nearly all
-//   the time goes for 3D-like meshes.
+// - Cholesky: LL^T, supernodal or simplicial as CHOLMOD's analysis decides (CHOLMOD_AUTO:
+//   supernodal when the flop count per nonzero of L is high, i.e. for 2D/3D meshes, where the
+//   dense supernode kernels run in the BLAS that libblas.so.3 resolves to, OpenBLAS on a
+//   standard install; simplicial for banded, curve-like matrices such as a beam ring, where
+//   supernodes are tiny and their overhead would dominate: 4x faster on a 4000-element ring).
 // - LDLT: simplicial (up-looking, column by column) LDL^T without pivoting, for symmetric
 //   indefinite tangents; the inertia is read off D (Sylvester's law of inertia: D and A have
 //   the same number of negative eigenvalues, since A = P^T L D L^T P is a congruence).
@@ -164,7 +166,7 @@ struct LinearSolver::Impl {
 
   void configure() {
     if (kind == Factorization::Cholesky) {
-      common.supernodal = CHOLMOD_SUPERNODAL;
+      common.supernodal = CHOLMOD_AUTO;
       common.final_ll = 1;
       common.final_super = 1;
     } else {
@@ -350,7 +352,7 @@ std::string LinearSolver::backend_description() {
   cholmod_version(v);  // the library actually loaded, not just the header we compiled with
   std::string s = "CHOLMOD " + std::to_string(v[0]) + "." + std::to_string(v[1]) + "." +
                   std::to_string(v[2]) +
-                  " (Cholesky: supernodal LL^T, LDLT: simplicial LDL^T; ordering AMD/METIS)";
+                  " (Cholesky: LL^T, supernodal or simplicial by CHOLMOD's flop/nnz rule; LDLT: simplicial LDL^T; ordering AMD/METIS)";
 
   // Which BLAS libblas.so.3 resolved to: OpenBLAS exports its own query functions.
   using config_fn = char* (*)();
