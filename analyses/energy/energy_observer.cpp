@@ -8,20 +8,9 @@
 #include "kinetic_energy.hpp"
 
 namespace tendril::analyses {
-namespace {
-
-std::string resolve(const std::string& dir, const std::string& file) {
-  std::filesystem::path p(file);
-  return p.is_absolute() ? file : (std::filesystem::path(dir) / p).string();
-}
-
-// Observers see a const Run, but their own write time belongs in its "output" phase.
-Timers& output_timers(const Run& run) { return const_cast<Run&>(run).timers(); }
-
-}  // namespace
 
 EnergyObserver::EnergyObserver(const ObserverArgs& args)
-    : path_(resolve(args.output_dir, args.params.string("file"))),
+    : path_(output_path(args.output_dir, args.params.string("file"))),
       clock_(args.params.real("flush_interval")),
       kinetic_(args.params.boolean("kinetic")) {}
 
@@ -34,7 +23,7 @@ int EnergyObserver::column(const std::string& name) {
 }
 
 void EnergyObserver::observe(const Run& run, const StepInfo& info) {
-  ScopedTimer timer(output_timers(run), "output");
+  ScopedTimer timer(run.output_timers(), "output");
   const System& system = run.system();
   Row row;
   row.step = info.step;
@@ -81,7 +70,7 @@ bool EnergyObserver::has_column(const std::string& name) const {
 }
 
 void EnergyObserver::end(const Run& run, bool) {
-  ScopedTimer timer(output_timers(run), "output");
+  ScopedTimer timer(run.output_timers(), "output");
   flush();
 }
 

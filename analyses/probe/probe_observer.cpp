@@ -10,13 +10,6 @@
 namespace tendril::analyses {
 namespace {
 
-std::string resolve(const std::string& dir, const std::string& file) {
-  std::filesystem::path p(file);
-  return p.is_absolute() ? file : (std::filesystem::path(dir) / p).string();
-}
-
-Timers& output_timers(const Run& run) { return const_cast<Run&>(run).timers(); }
-
 // Global node indices from `nodes` (body-local when `body` is given) and `near` points.
 std::vector<int> select_nodes(const Params& params, const Model& model) {
   if (!params.has("nodes") && !params.has("near"))
@@ -51,7 +44,7 @@ std::vector<int> select_nodes(const Params& params, const Model& model) {
 }  // namespace
 
 ProbeObserver::ProbeObserver(const ObserverArgs& args)
-    : path_(resolve(args.output_dir, args.params.string("file"))),
+    : path_(output_path(args.output_dir, args.params.string("file"))),
       clock_(args.params.real("flush_interval")),
       nodes_(select_nodes(args.params, args.model)) {}
 
@@ -68,7 +61,7 @@ void ProbeObserver::make_header(const Model& model) {
 void ProbeObserver::begin(const Run& run) { make_header(run.system().model()); }
 
 void ProbeObserver::observe(const Run& run, const StepInfo& info) {
-  ScopedTimer timer(output_timers(run), "output");
+  ScopedTimer timer(run.output_timers(), "output");
   const Model& model = run.system().model();
   if (header_.empty()) make_header(model);
   const StateView s = model.view();
@@ -90,7 +83,7 @@ void ProbeObserver::observe(const Run& run, const StepInfo& info) {
 }
 
 void ProbeObserver::end(const Run& run, bool) {
-  ScopedTimer timer(output_timers(run), "output");
+  ScopedTimer timer(run.output_timers(), "output");
   if (header_.empty()) make_header(run.system().model());
   flush();
 }

@@ -11,22 +11,15 @@
 namespace tendril::analyses {
 namespace {
 
-std::string resolve(const std::string& dir, const std::string& file) {
-  std::filesystem::path p(file);
-  return p.is_absolute() ? file : (std::filesystem::path(dir) / p).string();
-}
-
-Timers& output_timers(const Run& run) { return const_cast<Run&>(run).timers(); }
-
 std::string key(const std::string& k) { return json_string(k) + ": "; }
 
 }  // namespace
 
 SummaryObserver::SummaryObserver(const ObserverArgs& args)
-    : path_(resolve(args.output_dir, args.params.string("file"))), start_(std::chrono::steady_clock::now()) {}
+    : path_(output_path(args.output_dir, args.params.string("file"))), start_(std::chrono::steady_clock::now()) {}
 
 void SummaryObserver::begin(const Run& run) {
-  ScopedTimer timer(output_timers(run), "output");
+  ScopedTimer timer(run.output_timers(), "output");
   start_ = std::chrono::steady_clock::now();
   started_ = true;
   make_directories(std::filesystem::path(path_).parent_path().string());
@@ -49,7 +42,7 @@ void SummaryObserver::observe(const Run& run, const StepInfo& info) {
 }
 
 void SummaryObserver::end(const Run& run, bool success) {
-  ScopedTimer timer(output_timers(run), "output");
+  ScopedTimer timer(run.output_timers(), "output");
   if (!observed_) record_energy(run, run.stats().steps);
   make_directories(std::filesystem::path(path_).parent_path().string());
   write_file_atomic(path_, render(run, success ? Status::Finished : Status::Failed));
@@ -96,7 +89,7 @@ std::string SummaryObserver::render(const Run& run, Status status) const {
   j += "  " + key("wall_time") + "{\n";
   j += "    " + key("total") + json_number(started_ ? wall : 0.0) + ",\n";
   j += "    " + key("phases") + "{";
-  const auto& phases = output_timers(run).all();
+  const auto& phases = run.output_timers().all();
   bool first = true;
   for (const auto& [phase, seconds] : phases) {
     j += std::string(first ? "" : ",") + "\n      " + key(phase) + json_number(seconds);

@@ -14,8 +14,6 @@ namespace {
 
 constexpr std::uint8_t kVtkVertex = 1;
 
-Timers& output_timers(const Run& run) { return const_cast<Run&>(run).timers(); }
-
 std::string file_safe(const std::string& s) {
   std::string r = s;
   for (char& c : r)
@@ -144,7 +142,7 @@ VtuPiece VtkObserver::make_piece(const Model& model, int b, const std::vector<st
 }
 
 void VtkObserver::observe(const Run& run, const StepInfo& info) {
-  ScopedTimer timer(output_timers(run), "output");
+  ScopedTimer timer(run.output_timers(), "output");
   const Model& model = run.system().model();
   make_directories(folder_);  // here, not at scene load (loading writes nothing)
   for (int b = 0; b < int(bodies_.size()) && b < int(model.bodies().size()); ++b) {
@@ -184,7 +182,7 @@ void VtkObserver::write_pvd_file(BodyOutput& o, bool force) {
 }
 
 void VtkObserver::end(const Run& run, bool) {
-  ScopedTimer timer(output_timers(run), "output");
+  ScopedTimer timer(run.output_timers(), "output");
   for (auto& o : bodies_)
     if (!o.entries.empty()) write_pvd_file(o, true);
 }

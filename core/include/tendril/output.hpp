@@ -12,6 +12,8 @@ namespace tendril {
 void write_file_atomic(const std::string& path, const std::string& content, bool durable = true);
 // Creates a folder and its parents; throws Error with the path on failure.
 void make_directories(const std::string& path);
+// `file` under folder `dir`; an absolute `file` stands as it is.
+std::string output_path(const std::string& dir, const std::string& file);
 // Formats a double with full round-trip precision (17 significant digits, shortest form).
 std::string format_double(double v);
 

@@ -51,6 +51,9 @@ class Run {
   // True once the user asked the run to stop (SIGINT/SIGTERM) or a wall-clock limit passed;
   // integrators check it between steps and return normally with stats().stop_reason set.
   virtual bool stop_requested() const { return false; }
+  // Observers see a const Run, yet the time they spend writing belongs to the run's "output"
+  // phase: this is the one sanctioned way to reach the timers from there.
+  Timers& output_timers() const { return const_cast<Run*>(this)->timers(); }
 };
 
 class Integrator {
