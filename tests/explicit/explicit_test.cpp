@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "dynamics_harness.hpp"
+#include <tendril_test/dynamics_scenes.hpp>
 
 namespace {
 
@@ -18,20 +19,8 @@ using tendril::dyntest::test_dir;
 constexpr double pi = std::numbers::pi, v0 = 1e-5;
 std::string str(double v) { return tendril::format_double(v); }
 
-// The linear two-bar oscillator of tests/newmark/oscillator_test.cpp: k = m = omega = 1.
-std::string oscillator(const std::string& integrator) {
-  return R"(
-bodies:
-  - name: pair
-    element: truss
-    mesh: {generator: explicit, nodes: [[0, 0, 0], [1, 0, 0], [2, 0, 0]], cells: [[0, 1], [1, 2]]}
-    material: {E: 0.5, density: 1.0}
-    section: {A: 1.0}
-    boundary:
-      - {nodes: [0, 2], fix: all}
-      - {nodes: [1], fix: [uy, uz]}
-integrator: {type: explicit, initial: {velocity: [1.0e-5, 0, 0]}, )" + integrator + "}\n";
-}
+// The linear two-bar oscillator the newmark tests use too: k = m = omega = 1.
+std::string oscillator(const std::string& settings) { return tendril::testing::two_bar_oscillator("explicit", settings); }
 
 double max_amplitude(const std::string& integrator, const std::string& dir, double* final_error = nullptr) {
   Scene s(oscillator(integrator));
@@ -75,18 +64,7 @@ TEST(Explicit, StableStepEstimateMatchesTheHighestFrequency) {
   const double L1 = 1e-4, L2 = 1.0, k1 = 1 / L1, k2 = 1 / L2, m1 = 0.5 * (L1 + L2), m2 = 0.5 * L2;
   const double a = m1 * m2, b = -((k1 + k2) * m2 + k2 * m1), c = k1 * k2;
   const double w_max = std::sqrt((-b + std::sqrt(b * b - 4 * a * c)) / (2 * a));
-  Scene s(R"(
-bodies:
-  - name: chain
-    element: truss
-    mesh: {generator: explicit, nodes: [[0, 0, 0], [1.0e-4, 0, 0], [1.0001, 0, 0]], cells: [[0, 1], [1, 2]]}
-    material: {E: 1.0, density: 1.0}
-    section: {A: 1.0}
-    boundary:
-      - {nodes: [0], fix: all}
-      - {nodes: [1, 2], fix: [uy, uz]}
-integrator: {type: explicit, t_end: 20, initial: {velocity: [1.0e-7, 0, 0]}}
-)");
+  Scene s(tendril::testing::stiff_soft_chain("explicit", "t_end: 20"));
   double E0 = 0, worst = 0, first = 0;
   auto run = s.run(test_dir("stable_step"), [&](const tendril::Model& m, const tendril::StepInfo& info) {
     const auto& x = m.state().x;

@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include "dynamics_harness.hpp"
+#include <tendril_test/dynamics_scenes.hpp>
 
 namespace {
 
@@ -24,19 +25,7 @@ using tendril::dyntest::test_dir;
 constexpr double v0 = 1e-5;  // m/s
 constexpr double pi = std::numbers::pi;
 
-std::string scene(const std::string& integrator) {
-  return R"(
-bodies:
-  - name: pair
-    element: truss
-    mesh: {generator: explicit, nodes: [[0, 0, 0], [1, 0, 0], [2, 0, 0]], cells: [[0, 1], [1, 2]]}
-    material: {E: 0.5, density: 1.0}
-    section: {A: 1.0}
-    boundary:
-      - {nodes: [0, 2], fix: all}
-      - {nodes: [1], fix: [uy, uz]}
-integrator: {type: newmark, initial: {velocity: [1.0e-5, 0, 0]}, )" + integrator + "}\n";
-}
+std::string scene(const std::string& settings) { return tendril::testing::two_bar_oscillator("newmark", settings); }
 
 std::string str(double v) { return tendril::format_double(v); }
 

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "dynamics_harness.hpp"
+#include <tendril_test/dynamics_scenes.hpp>
 
 namespace {
 
@@ -26,19 +27,7 @@ double omega2(int sign) {
 }
 
 // One truss body, two bars of very different length: k = EA/L with L1 = 1e-4 and L2 = 1.
-std::string scene(const std::string& integrator) {
-  return R"(
-bodies:
-  - name: chain
-    element: truss
-    mesh: {generator: explicit, nodes: [[0, 0, 0], [1.0e-4, 0, 0], [1.0001, 0, 0]], cells: [[0, 1], [1, 2]]}
-    material: {E: 1.0, density: 1.0}
-    section: {A: 1.0}
-    boundary:
-      - {nodes: [0], fix: all}
-      - {nodes: [1, 2], fix: [uy, uz]}
-integrator: {type: newmark, initial: {velocity: [1.0e-7, 0, 0]}, )" + integrator + "}\n";
-}
+std::string scene(const std::string& settings) { return tendril::testing::stiff_soft_chain("newmark", settings); }
 
 double bar_energy(double L, double l) {  // EA = 1
   const double E = (l * l - L * L) / (2 * L * L);
