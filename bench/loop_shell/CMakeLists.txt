@@ -22,3 +22,8 @@ add_executable(loop_shell_pinched_cylinder pinched_cylinder.cpp)
 target_include_directories(loop_shell_pinched_cylinder PRIVATE ${PROJECT_SOURCE_DIR}/tests/loop_shell)
 target_link_libraries(loop_shell_pinched_cylinder PRIVATE tendril_core)
 add_dependencies(loop_shell_pinched_cylinder tendril_loop_shell)
+
+add_executable(loop_shell_assembly_speed assembly_speed.cpp)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+target_link_libraries(loop_shell_assembly_speed PRIVATE tendril_core OpenMP::OpenMP_CXX)
+add_dependencies(loop_shell_assembly_speed tendril_loop_shell)

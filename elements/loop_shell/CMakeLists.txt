@@ -9,10 +9,28 @@ add_library(loop_shell_math STATIC
   boundary_ghosts.cpp
   kirchhoff_love.cpp
   meshes.cpp
-  quadrature.cpp)
+  quadrature.cpp
+  tangent_dispatch.cpp)
 target_include_directories(loop_shell_math PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
   ${PROJECT_SOURCE_DIR}/core/include)
 target_link_libraries(loop_shell_math PUBLIC Eigen3::Eigen)
+
+# The element tangent contraction (tangent_kernel.hpp), plain loops left to the vectorizer
+# (-O3 for this file), compiled for generic x86-64 and, where the compiler can, for
+# x86-64-v3 (AVX2 + FMA); tangent_dispatch.cpp picks one from the CPU at run time.
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-march=x86-64-v3 TENDRIL_HAVE_X86_64_V3)
+function(loop_shell_tangent_variant name)
+  add_library(loop_shell_tangent_${name} OBJECT tangent_kernel.cpp)
+  target_compile_definitions(loop_shell_tangent_${name} PRIVATE TANGENT_KERNEL_NS=tangent_${name})
+  target_compile_options(loop_shell_tangent_${name} PRIVATE -O3 -fno-tree-loop-distribute-patterns ${ARGN})
+  target_sources(loop_shell_math PRIVATE $<TARGET_OBJECTS:loop_shell_tangent_${name}>)
+endfunction()
+loop_shell_tangent_variant(generic)
+if(TENDRIL_HAVE_X86_64_V3 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  loop_shell_tangent_variant(x86_64_v3 -march=x86-64-v3)
+  target_compile_definitions(loop_shell_math PRIVATE TENDRIL_TANGENT_X86_64_V3)
+endif()
 
 tendril_add_plugin(loop_shell
   SOURCES loop_shell_plugin.cpp loop_shell_element.cpp

@@ -39,9 +39,30 @@ struct PointEnergy {
   Mat18 hessian = Mat18::Zero();
 };
 
+// The point Hessian in two parts that hold all its non-zeros:
+//  - rows: the rows of a_1 and a_2 (z entries 3..8), 6 x 18;
+//  - the block among the second derivatives r = (a_1,1, a_2,2, a_1,2), which is
+//    normal_block(k, l) n n^T (the bending strains depend on r_k only through r_k . n).
+// No other term couples x, a_1,1, a_2,2, a_1,2 among themselves (the energy depends on x only
+// through the pressure's x . (a_1 x a_2)), so H = rows on 3..8, their transposes in columns
+// 3..8, and the normal block on 9..17.
+using HessianRows = Eigen::Matrix<double, 6, 18>;
+struct PointRows {
+  double membrane = 0.0, bending = 0.0;
+  Vec18 gradient = Vec18::Zero();
+  HessianRows rows = HessianRows::Zero();
+  Eigen::Matrix3d normal_block = Eigen::Matrix3d::Zero();
+  Vec3 normal = Vec3::Zero();
+};
+// Adds the full 18 x 18 Hessian of p to H.
+void add_full_hessian(const PointRows& p, Mat18& H);
+
 // Adds the membrane and bending energy (times ref.weight) and, if asked, their derivatives.
 void add_kirchhoff_love(const SurfacePoint& p, const ReferencePoint& ref, double thickness,
                         bool gradient, bool hessian, PointEnergy& out);
+// The same with only the a_1, a_2 rows of the Hessian (what the element's tangent needs).
+void add_kirchhoff_love(const SurfacePoint& p, const ReferencePoint& ref, double thickness,
+                        bool gradient, bool hessian, PointRows& out);
 
 // Membrane strains alpha_ab and bending strains beta_ab (covariant) at a point.
 struct Strains { Eigen::Vector3d membrane, bending; };  // [11, 22, 12]
@@ -55,5 +76,8 @@ Eigen::Vector3d curvature(const SurfacePoint& p);
 // Returns the volume contribution weight * x . (a_1 x a_2) / 3.
 double add_pressure(const SurfacePoint& p, double pressure, double weight, bool gradient,
                     bool hessian, Vec18& g, Mat18& H);
+// The same with only the a_1, a_2 rows of the Hessian.
+double add_pressure(const SurfacePoint& p, double pressure, double weight, bool gradient,
+                    bool hessian, Vec18& g, HessianRows& rows);
 
 }  // namespace tendril::loop_shell

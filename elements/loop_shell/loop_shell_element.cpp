@@ -11,6 +11,7 @@
 #include "boundary_ghosts.hpp"
 #include "loop_basis.hpp"
 #include "quadrature.hpp"
+#include "tangent_kernel.hpp"
 
 namespace tendril::loop_shell {
 namespace {
@@ -210,26 +211,20 @@ LoopShellElement::LoadState LoopShellElement::loads_at(double t) const {
 
 // One element's energy, gradient (3n) and tangent (3n x 3n, row-major). N is the number of
 // control nodes when known at compile time (12 on regular patches) or Eigen::Dynamic.
-//
-// Every surface quantity is z_k = sum_a T_ka x_a (T: 6 x n shape table), so with the point
-// Hessian H (18 x 18, blocks (k, i), (l, j)) the tangent splits by Cartesian components:
-// K[3a+i][3b+j] = sum_q (T^T G^ij T)_ab with G^ij_kl = H(3k+i, 3l+j) -- six small products
-// instead of one with the 3x sparser Kronecker matrix T (x) I3.
+// Every surface quantity is z_k = sum_a T_ka x_a (T: 6 x n shape table); the tangent is the
+// point Hessians chained through T (tangent_kernel.hpp).
 template <int N>
 void LoopShellElement::element_block(const double* x, int e, const LoadState& L, bool grad, bool hess,
                                      double* f, double* K, Energies& en) const {
   using TMat = Eigen::Matrix<double, 6, N, Eigen::RowMajor>;
-  using NMat = Eigen::Matrix<double, N, N>;
   const int n = couplings_.group_size(e);
   const int* g = couplings_.group(e);
   Eigen::Matrix<double, N, 3> X(n, 3);
   for (int a = 0; a < n; ++a)
     for (int i = 0; i < 3; ++i) X(a, i) = x[3 * g[a] + i];
   Eigen::Matrix<double, N, 3> F = Eigen::Matrix<double, N, 3>::Zero(n, 3);
-  NMat Kij[3][3];
-  if (hess)
-    for (int i = 0; i < 3; ++i)
-      for (int j = i; j < 3; ++j) Kij[i][j] = NMat::Zero(n, n);
+  TangentPoints tangent;
+  tangent.n = n;
   const int nq = int(weights_.size());
   for (int q = 0; q < nq; ++q) {
     const Eigen::Map<const TMat> T(table(e, q), 6, n);
@@ -238,12 +233,12 @@ void LoopShellElement::element_block(const double* x, int e, const LoadState& L,
     P.x = Z.row(0).transpose(); P.a1 = Z.row(1).transpose(); P.a2 = Z.row(2).transpose();
     P.a11 = Z.row(3).transpose(); P.a22 = Z.row(4).transpose(); P.a12 = Z.row(5).transpose();
     const ReferencePoint ref = reference(e, q, L.s);
-    PointEnergy pe;
+    PointRows pe;
     add_kirchhoff_love(P, ref, props_.thickness, grad, hess, pe);
     en.membrane += pe.membrane;
     en.bending += pe.bending;
     if (L.p != 0.0)  // the volume integral runs over the parameter domain
-      en.pressure -= L.p * add_pressure(P, L.p, weights_[q], grad, hess, pe.gradient, pe.hessian);
+      en.pressure -= L.p * add_pressure(P, L.p, weights_[q], grad, hess, pe.gradient, pe.rows);
     if (L.body) {
       en.body -= ref.weight * L.b.dot(P.x);
       pe.gradient.segment<3>(0) -= ref.weight * L.b;
@@ -252,26 +247,16 @@ void LoopShellElement::element_block(const double* x, int e, const LoadState& L,
     const Eigen::Map<const Eigen::Matrix<double, 6, 3, Eigen::RowMajor>> Gm(pe.gradient.data());
     F.noalias() += T.transpose().lazyProduct(Gm);
     if (!hess) continue;
-    for (int i = 0; i < 3; ++i)
-      for (int j = i; j < 3; ++j) {
-        Eigen::Matrix<double, 6, 6> G;
-        for (int k = 0; k < 6; ++k)
-          for (int l = 0; l < 6; ++l) G(k, l) = pe.hessian(3 * k + i, 3 * l + j);
-        const Eigen::Matrix<double, 6, N> GT = G.lazyProduct(T);
-        Kij[i][j].noalias() += T.transpose().lazyProduct(GT);
-      }
+    tangent.T[q] = T.data();
+    Eigen::Map<HessianRows>(tangent.rows[q]) = pe.rows;
+    Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(tangent.normal_block[q]) = pe.normal_block;
+    Eigen::Map<Vec3>(tangent.normal[q]) = pe.normal;
+    tangent.points = q + 1;
   }
   if (!grad) return;
   for (int a = 0; a < n; ++a)
     for (int i = 0; i < 3; ++i) f[3 * a + i] = F(a, i);
-  if (!hess) return;
-  const int m = 3 * n;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) {
-      const NMat& B = i <= j ? Kij[i][j] : Kij[j][i];
-      for (int a = 0; a < n; ++a)
-        for (int b = 0; b < n; ++b) K[std::size_t(3 * a + i) * m + 3 * b + j] = i <= j ? B(a, b) : B(b, a);
-    }
+  if (hess) contract_tangent(tangent, K);
 }
 
 void LoopShellElement::evaluate(const StateView& state, LocalSink& sink) {

@@ -1,0 +1,86 @@
+// Speed of the shell's element evaluation and of the kernel's assembly on the pressurised
+// icosphere, by level: medians of several repeats of
+//   - element evaluation alone (energy, force, tangent into a sink that drops the blocks),
+//     on one thread (CPU time) and on two (wall time);
+//   - assembly through the kernel (element + scatter into the sparse tangent), wall time.
+//   loop_shell_assembly_speed [repeats=7] [levels...=3 4 5 6]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <vector>
+
+#include <omp.h>
+
+#include <tendril/plugin_loader.hpp>
+#include <tendril/registry.hpp>
+#include <tendril/scene.hpp>
+#include <tendril/system.hpp>
+
+#include "pressurised_sphere.hpp"
+
+namespace {
+
+double wall() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+double thread_cpu() {
+  timespec t;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
+// Receives blocks and drops them: times the element alone, without the kernel's scatter.
+class NullSink : public tendril::LocalSink {
+ public:
+  NullSink() { request_ = {true, true, true}; }
+  void add(int, const double* f, const double* K) override { if (f && K) sink_ += f[0] + K[0]; }
+  void add_energy(int, double v) override { sink_ += v; }
+  double sink_ = 0;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int repeats = argc > 1 ? std::atoi(argv[1]) : 7;
+  std::vector<int> levels;
+  for (int i = 2; i < argc; ++i) levels.push_back(std::atoi(argv[i]));
+  if (levels.empty()) levels = {3, 4, 5, 6};
+  std::printf("# medians of %d repeats; element alone: 1 thread (CPU s), 2 threads (wall s); assembly = "
+              "element + kernel scatter, 2 threads (wall s)\n", repeats);
+  std::printf("%6s %9s %10s %12s %12s %12s %14s\n", "level", "elements", "equations", "elem_1t_cpu",
+              "elem_2t_wall", "assembly", "us/element_1t");
+  tendril::Registry registry;
+  tendril::PluginLoader loader(registry);
+  for (int level : levels) {
+    tendril::Model model = tendril::build_model_text(shell_bench::pressurised_sphere(level), "assembly_speed", loader);
+    tendril::Timers timers;
+    tendril::System system(model, timers);
+    system.set_time(1.0);
+    system.evaluate(true);  // builds the sparsity pattern and scatter map
+    auto& element = *model.bodies()[0].element;
+    const int elements = element.couplings().size();
+    std::vector<double> e1, e2, as;
+    for (int r = 0; r < repeats; ++r) {
+      NullSink null;
+      omp_set_num_threads(1);
+      double c0 = thread_cpu();
+      element.evaluate(model.view(), null);
+      e1.push_back(thread_cpu() - c0);
+      omp_set_num_threads(2);
+      double t0 = wall();
+      element.evaluate(model.view(), null);
+      e2.push_back(wall() - t0);
+      t0 = wall();
+      system.evaluate(true);
+      as.push_back(wall() - t0);
+    }
+    std::printf("%6d %9d %10d %12.4f %12.4f %12.4f %14.2f\n", level, elements, system.num_equations(), median(e1),
+                median(e2), median(as), 1e6 * median(e1) / elements);
+    std::fflush(stdout);
+  }
+  return 0;
+}
