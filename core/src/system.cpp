@@ -18,8 +18,12 @@ struct ContributionMap {
   std::uint64_t version = ~std::uint64_t(0);
   std::vector<int> group_dof_offset;  // per group, start in `dof`
   std::vector<int> dof;               // global DOF per local entry
-  std::vector<long> group_pos_offset; // per group, start in `pos`
-  std::vector<int> pos;               // CSC position per local (i, j), or -1 (constrained / lower)
+  // Per group, the local entries (i * m + j) that are added and their CSC positions: only
+  // upper-triangle entries of free equations, so the scatter loop has no branch (a branch on
+  // every local entry mispredicts about half the time: the local and equation orders differ).
+  std::vector<long> group_entry_offset;  // per group, start in `local` / `pos`
+  std::vector<int> local;
+  std::vector<int> pos;
 };
 
 struct System::Assembly {
@@ -43,9 +47,10 @@ class ScatterSink final : public LocalSink {
       for (int i = 0; i < m; ++i) g_[dof[i]] += f[i];
     }
     if (K && K_) {
-      const int* pos = map_.pos.data() + map_.group_pos_offset[group];
-      for (int k = 0; k < m * m; ++k)
-        if (pos[k] >= 0) K_[pos[k]] += K[k];
+      const long e0 = map_.group_entry_offset[group], e1 = map_.group_entry_offset[group + 1];
+      const int* local = map_.local.data();
+      const int* pos = map_.pos.data();
+      for (long e = e0; e < e1; ++e) K_[pos[e]] += K[local[e]];
     }
   }
   void add_energy(int part, double value) override {
@@ -85,7 +90,6 @@ void System::rebuild_pattern() {
     auto& map = maps[c];
     map.version = contribs[c]->topology_version();
     map.group_dof_offset.assign(1, 0);
-    map.group_pos_offset.assign(1, 0);
     for (int g = 0; g < cl.size(); ++g) {
       const int* nodes = cl.group(g);
       for (int a = 0; a < cl.group_size(g); ++a) {
@@ -97,7 +101,6 @@ void System::rebuild_pattern() {
       }
       const int m = int(map.dof.size()) - map.group_dof_offset.back();
       map.group_dof_offset.push_back(int(map.dof.size()));
-      map.group_pos_offset.push_back(map.group_pos_offset.back() + long(m) * m);
       const int* dof = map.dof.data() + map.group_dof_offset[g];
       for (int i = 0; i < m; ++i) {
         const int I = model_.equation(dof[i]);
@@ -122,16 +125,17 @@ void System::rebuild_pattern() {
   for (int j = 0; j < n; ++j) K_.row.insert(K_.row.end(), cols[j].begin(), cols[j].end());
   K_.value.assign(K_.row.size(), 0.0);
   K_.pattern_id = ++pattern_rebuilds_;
-  // Scatter positions: local (i, j) -> upper-triangle slot of (min, max); the mirrored local
-  // entry maps to -1 so symmetric blocks are added once.
+  // Scatter entries: local (i, j) -> upper-triangle slot of (min, max); the mirrored local
+  // entry is left out so symmetric blocks are added once.
   for (std::size_t c = 0; c < contribs.size(); ++c) {
     auto& map = maps[c];
     const int groups = int(map.group_dof_offset.size()) - 1;
-    map.pos.assign(map.group_pos_offset.back(), -1);
+    map.group_entry_offset.assign(1, 0);
+    map.local.clear();
+    map.pos.clear();
     for (int g = 0; g < groups; ++g) {
       const int d0 = map.group_dof_offset[g];
       const int m = map.group_dof_offset[g + 1] - d0;
-      int* pos = map.pos.data() + map.group_pos_offset[g];
       for (int i = 0; i < m; ++i) {
         const int I = model_.equation(map.dof[d0 + i]);
         if (I < 0) continue;
@@ -140,9 +144,13 @@ void System::rebuild_pattern() {
           if (J < 0) continue;
           // Upper triangle only: the mirrored local entry (I > J) is the same number. A node
           // listed twice in a group maps several local entries onto one slot, all added.
-          if (I <= J) pos[i * m + j] = K_.find(I, J);
+          if (I <= J) {
+            map.local.push_back(i * m + j);
+            map.pos.push_back(K_.find(I, J));
+          }
         }
       }
+      map.group_entry_offset.push_back(long(map.pos.size()));
     }
   }
   M_ = K_;

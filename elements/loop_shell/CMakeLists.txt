@@ -33,7 +33,7 @@ if(TENDRIL_HAVE_X86_64_V3 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
 endif()
 
 tendril_add_plugin(loop_shell
-  SOURCES loop_shell_plugin.cpp loop_shell_element.cpp
+  SOURCES loop_shell_plugin.cpp loop_shell_element.cpp parallel_split.cpp
   TYPES "element loop_shell" "mesh_generator icosphere" "mesh_generator rectangle"
         "mesh_generator cylinder_patch" "mesh_generator obj_triangles"
   LIBRARIES loop_shell_math OpenMP::OpenMP_CXX)

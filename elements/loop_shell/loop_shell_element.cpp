@@ -10,6 +10,7 @@
 
 #include "boundary_ghosts.hpp"
 #include "loop_basis.hpp"
+#include "parallel_split.hpp"
 #include "quadrature.hpp"
 #include "tangent_kernel.hpp"
 
@@ -125,39 +126,13 @@ LoopShellElement::LoopShellElement(const ElementArgs& args, ShellProperties prop
       r.weight = weights_[q] * J;
     }
 
-  // Two-way split for parallel assembly: sort the elements along the longest extent of the
-  // mesh, give each half to one thread, and move the elements of the second half that share
-  // a node with the first half into a separator evaluated afterwards. The halves share no
-  // node, so their blocks go to the sink concurrently (LocalSink::add's contract), with a
-  // single fork/join per evaluation (colour-by-colour barriers cost more than they save on
-  // a loaded 2-core machine).
-  std::array<double, 3> lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
-  for (const auto& p : m.nodes)
-    for (int k = 0; k < 3; ++k) { lo[k] = std::min(lo[k], p[k]); hi[k] = std::max(hi[k], p[k]); }
-  int axis = 0;
-  for (int k = 1; k < 3; ++k) if (hi[k] - lo[k] > hi[axis] - lo[axis]) axis = k;
-  std::vector<std::pair<double, int>> order(ne);
-  for (int e = 0; e < ne; ++e) {
-    const auto& t = surface_->net().triangles[surface_->element_triangle(e)];
-    double c = 0;
-    for (int v : t) c += v < m.num_nodes() ? m.nodes[v][axis] : 0.0;
-    order[e] = {c, e};
-  }
-  std::sort(order.begin(), order.end());
-  std::vector<char> in_first(m.num_nodes(), 0);
-  for (int i = 0; i < ne / 2; ++i) {
-    const int e = order[i].second;
-    first_half_.push_back(e);
-    const int* g = couplings_.group(e);
-    for (int k = 0; k < couplings_.group_size(e); ++k) in_first[g[k] - first_node()] = 1;
-  }
-  for (int i = ne / 2; i < ne; ++i) {
-    const int e = order[i].second;
-    const int* g = couplings_.group(e);
-    bool touches = false;
-    for (int k = 0; k < couplings_.group_size(e); ++k) touches |= in_first[g[k] - first_node()] != 0;
-    (touches ? separator_ : second_half_).push_back(e);
-  }
+  // Phases for two threads (parallel_split.hpp), from the elements' control-triangle
+  // centroids; bodies below 2000 elements run serially (evaluate()).
+  std::vector<std::array<double, 3>> centroid(ne, {0.0, 0.0, 0.0});
+  for (int e = 0; e < ne; ++e)
+    for (int v : surface_->net().triangles[surface_->element_triangle(e)])
+      for (int k = 0; k < 3; ++k) centroid[e][k] += v < m.num_nodes() ? m.nodes[v][k] / 3.0 : 0.0;
+  split_ = split_for_two_threads(couplings_, first_node(), m.num_nodes(), centroid, 200);
 }
 
 int LoopShellElement::num_irregular() const {
@@ -279,15 +254,18 @@ void LoopShellElement::evaluate(const StateView& state, LocalSink& sink) {
   const bool parallel = surface_->num_elements() >= 2000 && omp_get_max_threads() > 1;
 #pragma omp parallel num_threads(2) if (parallel)
   {
-    if (omp_get_num_threads() == 1) {
-      run(first_half_, parts[0]);
-      run(second_half_, parts[1]);
-    } else {
-      const int t = omp_get_thread_num();
-      run(t == 0 ? first_half_ : second_half_, parts[t]);
+    const int t = omp_get_thread_num();
+    for (const auto& phase : split_.phases) {
+      if (omp_get_num_threads() == 1) {
+        run(phase[0], parts[0]);
+        run(phase[1], parts[1]);
+      } else {
+        run(phase[t], parts[t]);
+      }
+#pragma omp barrier
     }
   }
-  run(separator_, parts[2]);
+  run(split_.serial, parts[2]);
   if (want.energy) {
     const double sum[4] = {parts[0].membrane + parts[1].membrane + parts[2].membrane,
                            parts[0].bending + parts[1].bending + parts[2].bending,

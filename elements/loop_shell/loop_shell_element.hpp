@@ -11,6 +11,7 @@
 #include <tendril/element.hpp>
 
 #include "kirchhoff_love.hpp"
+#include "parallel_split.hpp"
 #include "subdivision_surface.hpp"
 
 namespace tendril::loop_shell {
@@ -44,7 +45,6 @@ class LoopShellElement : public Element {
 
   // Volume enclosed by the limit surface (meaningful for closed, outward-oriented surfaces).
   double enclosed_volume(const StateView& state) const;
-  int separator_size() const { return int(separator_.size()); }
   int num_irregular() const;
 
  private:
@@ -71,8 +71,7 @@ class LoopShellElement : public Element {
   std::vector<double> tables_;             // other patches
   std::vector<ElementData> data_;
   std::vector<ReferencePoint> reference_;  // per element and quadrature point, at s = 1
-  // Parallel assembly: the halves share no node; the separator runs after them.
-  std::vector<int> first_half_, second_half_, separator_;
+  ParallelPhases split_;  // parallel assembly (parallel_split.hpp)
   int max_nodes_ = 0;
 };
 
