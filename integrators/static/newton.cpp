@@ -54,7 +54,14 @@ bool Newton::residual_small(double* residual_norm) const {
   return opt_.tolerance <= 0.0 || r <= std::max(opt_.tolerance * force_scale(sys_), roundoff_floor(sys_));
 }
 
+void Newton::evaluate(bool tangent) {
+  tangent_current_ = false;
+  sys_.evaluate(tangent);
+  tangent_current_ = tangent;
+}
+
 bool Newton::factorize(int& negative_pivots, std::string& why) {
+  factor_valid_ = false;
   FactorResult f = sys_.factorize(sys_.tangent());
   ++run_.stats().factorizations;
   if (!f.ok && sys_.solver().kind() == Factorization::Cholesky) {
@@ -67,12 +74,18 @@ bool Newton::factorize(int& negative_pivots, std::string& why) {
     ++run_.stats().factorizations;
   }
   negative_pivots = f.negative_pivots;
-  if (!f.ok) why = "factorization failed: " + f.message;
-  return f.ok;
+  if (!f.ok) {
+    why = "factorization failed: " + f.message;
+    return false;
+  }
+  factor_valid_ = true;
+  factor_pattern_ = sys_.tangent().pattern_id;
+  factor_negative_pivots_ = f.negative_pivots;
+  return true;
 }
 
 std::vector<double> Newton::load_direction() {
-  sys_.evaluate(true);
+  evaluate(true);
   int neg = 0;
   std::string why;
   if (!factorize(neg, why)) return {};
@@ -99,7 +112,7 @@ double Newton::trial(const StepProgress& step, const std::vector<double>& dq, do
   sys_.set_time(step.t0 + step.dt + alpha * dt);
   sys_.apply_increment(dq, alpha);
   try {
-    sys_.evaluate(true);
+    evaluate(!opt_.reuse_tangent);  // a kept factorization needs forces only
   } catch (const Error&) {
     return kInf;  // e.g. a non-finite internal force: treated as a rejected trial
   }
@@ -108,20 +121,37 @@ double Newton::trial(const StepProgress& step, const std::vector<double>& dq, do
 }
 
 NewtonResult Newton::solve(PathMethod& method, StepProgress& step) {
+  NewtonResult res = iterate(method, step);
+  if (!res.converged) factor_valid_ = false;  // the caller restores the state: start afresh
+  return res;
+}
+
+NewtonResult Newton::iterate(PathMethod& method, StepProgress& step) {
   NewtonResult res;
   const int n = sys_.num_equations();
   step.dt = 0.0;
   step.dq.assign(n, 0.0);
   method.begin(step);
   sys_.set_time(step.t0 + step.dt);
+  // Whether iteration k factorizes (see newton.hpp): always in full Newton; with reuse when the
+  // kept factorization is missing, stale in pattern, not what the method needs, or when the
+  // residual contracted too little or the step takes long. The first iteration of displacement and arc-length
+  // control imposes the step (the residual grows from ~0), so it is not compared.
+  const int first_compared = method.line_search_allowed(0) ? 1 : 2;
+  auto needs_factorization = [&](int k, double r, double r_previous) {
+    if (!opt_.reuse_tangent || !factor_valid_ || method.needs_current_tangent(k)) return true;
+    if ((opt_.refactor_each_step && k == 0) || k == opt_.reuse_iterations) return true;
+    if (sys_.tangent().pattern_id != factor_pattern_) return true;
+    return k >= first_compared && r > opt_.reuse_contraction * r_previous;
+  };
   try {
-    sys_.evaluate(true);
+    evaluate(!opt_.reuse_tangent || !factor_valid_ || method.needs_current_tangent(0) || opt_.refactor_each_step);
   } catch (const Error& e) {
     res.failure = e.what();
     return res;
   }
   std::vector<double> dq_R, dq_r, dq;
-  double last_correction = kInf;
+  double last_correction = kInf, r_previous = kInf;
   for (int k = 0;; ++k) {
     // --- convergence test at the current iterate ---
     const bool residual_ok = residual_small(&res.residual_norm);
@@ -145,8 +175,19 @@ NewtonResult Newton::solve(PathMethod& method, StepProgress& step) {
     ++run_.stats().newton_iterations;
 
     // --- linearization: K δq = R + δt r ---
-    int negative_pivots = 0;
-    if (n > 0 && !factorize(negative_pivots, res.failure)) return res;
+    int negative_pivots = factor_negative_pivots_;
+    if (n > 0 && needs_factorization(k, res.residual_norm, r_previous)) {
+      if (!tangent_current_) {
+        try {
+          evaluate(true);
+        } catch (const Error& e) {
+          res.failure = e.what();
+          return res;
+        }
+      }
+      if (!factorize(negative_pivots, res.failure)) return res;
+    }
+    r_previous = res.residual_norm;
     const std::vector<double> R = sys_.residual();
     if (n > 0) sys_.solve(R, dq_R); else dq_R.clear();
     dq_r.clear();

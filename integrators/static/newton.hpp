@@ -3,6 +3,22 @@
 // factorize (switching to LDLᵀ when the tangent is not positive definite), solve for K⁻¹R and
 // K⁻¹r, let the method pick δt, and apply the correction with a backtracking line search on
 // the residual norm.
+//
+// With reuse_tangent the iteration is a modified Newton method with automatic refresh: the
+// last factorization is kept, across iterations and steps, and only forces are assembled,
+// until one of
+//  - the residual contracted by less than reuse_contraction in the last iteration
+//    (|R_k| > c |R_k-1|; the first iteration of displacement and arc-length control, which
+//    imposes the step, is not compared);
+//  - the step has taken reuse_iterations iterations without converging (a slow linear rate
+//    would otherwise make adaptive stepping shrink the steps);
+//  - the previous solve failed (the step is retried from a restored state);
+//  - the tangent's sparsity pattern changed (contact pairs appeared or went);
+//  - the path method needs the current tangent (PathMethod::needs_current_tangent: the
+//    inertia for the determinant predictor of arc length);
+//  - refactor_each_step and this is a step's first iteration;
+// asks for a new one, which is then made from the tangent at the current iterate.
+#include <cstdint>
 #include <string>
 
 #include <tendril/run.hpp>
@@ -17,6 +33,10 @@ struct NewtonOptions {
   double increment_tolerance = 0.0;   // relative correction (0: not tested)
   bool line_search = true;
   bool rate_by_difference = false;  // dR/dt by a finite difference in t (see settings.hpp)
+  bool reuse_tangent = false;       // modified Newton with automatic refresh (above)
+  double reuse_contraction = 0.25;  // refactorize when |R_k| > this * |R_k-1|
+  bool refactor_each_step = false;  // with reuse: a new factorization at every step's start
+  int reuse_iterations = 5;         // with reuse: a new factorization after this many in a step
 };
 
 struct NewtonResult {
@@ -43,14 +63,23 @@ class Newton {
   std::vector<double> load_rate();
 
  private:
+  NewtonResult iterate(PathMethod& method, StepProgress& step);
   // Factorizes the current tangent; false with a reason when even LDLᵀ breaks down.
   bool factorize(int& negative_pivots, std::string& why);
+  // Assembles force and, unless a kept factorization will be used, the tangent.
+  void evaluate(bool tangent);
   // Moves the state by alpha·(δq, δt) from `base` and evaluates; the residual norm (or +inf).
   double trial(const StepProgress& step, const std::vector<double>& dq, double dt, double alpha);
 
   Run& run_;
   System& sys_;
   NewtonOptions opt_;
+  // The factorization the solver holds: whether it may be reused, of which pattern, and its
+  // inertia; and whether the assembled tangent belongs to the current state.
+  bool factor_valid_ = false;
+  std::uint64_t factor_pattern_ = 0;
+  int factor_negative_pivots_ = 0;
+  bool tangent_current_ = false;
 };
 
 }  // namespace tendril::statics

@@ -26,7 +26,7 @@ struct Linearization {
   int iteration = 0;
   const std::vector<double>& dq_residual;  // K⁻¹ R
   const std::vector<double>& dq_load;      // K⁻¹ r (empty when the method does not need it)
-  int negative_pivots = 0;                 // of K (0 when a Cholesky factorization succeeded)
+  int negative_pivots = 0;                 // of the factorized K (0 when Cholesky succeeded)
 };
 
 class PathMethod {
@@ -44,6 +44,9 @@ class PathMethod {
   // A backtracking line search may scale this iteration's correction. The first iteration of
   // displacement and arc-length control imposes the step itself, so it is taken whole.
   virtual bool line_search_allowed(int iteration) const { return iteration > 0; }
+  // Whether iteration `iteration` needs a factorization of the current tangent even when the
+  // Newton iteration keeps an older one (NewtonOptions::reuse_tangent).
+  virtual bool needs_current_tangent(int iteration) const { (void)iteration; return false; }
   // A converged step was accepted.
   virtual void accepted(const StepProgress& s) { (void)s; }
 };

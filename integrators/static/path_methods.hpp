@@ -28,6 +28,8 @@ class DisplacementControl final : public PathMethod {
   const char* name() const override { return "displacement"; }
   bool load_correction(const StepProgress& s, const Linearization& lin, double& dt) override;
   bool constraint_met(const StepProgress& s) const override;
+  // The first iteration moves along the tangent at the step's start (as arc length).
+  bool needs_current_tangent(int iteration) const override { return iteration == 0; }
 
  private:
   ControlDof control_;
@@ -42,6 +44,9 @@ class ArcLength final : public PathMethod {
   bool load_correction(const StepProgress& s, const Linearization& lin, double& dt) override;
   bool constraint_met(const StepProgress& s) const override;
   void accepted(const StepProgress& s) override;
+  // The predictor follows the tangent at the step's start (and the determinant rule reads
+  // its inertia): with an older factorization it is off the path to first order in the step.
+  bool needs_current_tangent(int iteration) const override { return iteration == 0; }
   double psi() const { return psi_; }
 
  private:

@@ -75,6 +75,20 @@ Schema static_schema() {
                         "needed when growth or prescribed displacements drive the path)")
       .one_of({"loads", "finite_difference"})
       .defaults(std::string("loads"));
+  s.string("tangent", "full: assemble and factorize the tangent in every Newton iteration; reuse: "
+                     "keep the last factorization, across iterations and steps, and assemble forces "
+                     "only, until the residual contracts by less than tangent_reuse.contraction in an "
+                     "iteration, a step fails, or arc_length's determinant predictor needs the inertia "
+                     "(modified Newton with automatic refresh)")
+      .one_of({"full", "reuse"})
+      .defaults(std::string("full"));
+  s.real("tangent_reuse.contraction", "-", "with tangent: reuse, factorize anew when |R_k| > "
+                                           "contraction * |R_k-1| (0 < contraction < 1)")
+      .defaults(0.25)
+      .positive();
+  s.boolean("tangent_reuse.every_step", "with tangent: reuse, also factorize at the first iteration "
+                                        "of every step")
+      .defaults(false);
   return s;
 }
 
@@ -119,6 +133,9 @@ StaticSettings read_settings(const Params& p) {
                                                                    : PredictorSign::PreviousIncrement;
 
   s.rate_by_difference = p.string("load_rate") == "finite_difference";
+  s.reuse_tangent = p.string("tangent") == "reuse";
+  s.reuse_contraction = p.real("tangent_reuse.contraction");
+  s.refactor_each_step = p.boolean("tangent_reuse.every_step");
 
   // Cross-checks the schema cannot express.
   if (s.tolerance == 0.0 && s.increment_tolerance == 0.0)
@@ -141,6 +158,9 @@ StaticSettings read_settings(const Params& p) {
   }
   if (s.stop_displacement && !s.control.given())
     throw InputError(p.where("stop.displacement"), "stop.displacement needs control.node or control.near and control.dof");
+  if (!(s.reuse_contraction < 1.0))
+    throw InputError(p.where("tangent_reuse.contraction"), "must be below 1: a residual that does not shrink "
+                                                            "must ask for a new factorization");
   if (s.min_increment && s.max_increment && *s.min_increment > *s.max_increment)
     throw InputError(p.where("min_increment"), "min_increment is larger than max_increment");
   return s;

@@ -45,6 +45,11 @@ struct StaticSettings {
   // dR/dt from the loads' time functions (exact when only loads depend on t), or by a
   // finite difference in t of the whole residual (also growth, prescribed motion).
   bool rate_by_difference = false;
+  // Tangent: a new factorization every Newton iteration, or the last one kept while the
+  // residual contracts (modified Newton with automatic refresh, newton.hpp).
+  bool reuse_tangent = false;
+  double reuse_contraction = 0.25;
+  bool refactor_each_step = false;
 };
 
 Schema static_schema();

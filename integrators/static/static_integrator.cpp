@@ -50,8 +50,17 @@ void StaticIntegrator::run(Run& run) {
   System& sys = run.system();
   Model& model = sys.model();
   RunStats& stats = run.stats();
-  Newton newton(run, {s_.max_iterations, s_.tolerance, s_.increment_tolerance, s_.line_search,
-                      s_.rate_by_difference});
+  NewtonOptions options;
+  options.max_iterations = s_.max_iterations;
+  options.tolerance = s_.tolerance;
+  options.increment_tolerance = s_.increment_tolerance;
+  options.line_search = s_.line_search;
+  options.rate_by_difference = s_.rate_by_difference;
+  options.reuse_tangent = s_.reuse_tangent;
+  options.reuse_contraction = s_.reuse_contraction;
+  options.refactor_each_step = s_.refactor_each_step;
+  options.reuse_iterations = s_.desired_iterations;
+  Newton newton(run, options);
 
   std::optional<ControlDof> control;
   if (s_.control.given()) control = resolve_control(s_.control, model);

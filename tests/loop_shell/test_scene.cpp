@@ -47,3 +47,76 @@ TEST(ShellScene, ShrinkingSphereThroughTheStaticIntegrator) {
   EXPECT_GE(vtk_files, 1);
   std::filesystem::remove_all(dir);
 }
+
+namespace {
+
+struct ShellRun {
+  tendril::RunStats stats;
+  std::vector<double> X, x;
+};
+
+ShellRun run_shell(const std::string& body, const std::string& integrator) {
+  const std::string yaml = "bodies:\n  - name: sphere\n    element: loop_shell\n" + body +
+                           shell_test::sphere_supports(1.0) + "integrator: " + integrator + "\n";
+  tendril::Registry registry;
+  tendril::PluginLoader loader(registry);
+  auto scene = tendril::load_scene_text(yaml, "reuse.yaml", {}, loader);
+  ShellRun r;
+  r.stats = tendril::run_scene(*scene, loader, false);
+  r.X = scene->model.reference_positions();
+  r.x = scene->model.state().x;
+  return r;
+}
+
+}  // namespace
+
+TEST(ShellScene, ReusedTangentShrinksTheSphereExactlyWithFewerFactorizations) {
+  // Modified Newton (tangent: reuse) on the strongly nonlinear shrink to s = 0.7: the same
+  // exact answer x = s X as full Newton, from fewer factorizations.
+  const std::string body =
+      "    mesh: {generator: icosphere, radius: 1.0, level: 2}\n"
+      "    material: {E: 1.0e6, nu: 0.3}\n"
+      "    thickness: 0.02\n"
+      "    reference_scale: {type: ramp, t0: 0, t1: 1, value0: 1, value1: 0.7}\n";
+  const auto full = run_shell(body, "{type: static, method: load, steps: 5, tolerance: 1e-10}");
+  const auto reuse = run_shell(body, "{type: static, method: load, steps: 5, tolerance: 1e-10, tangent: reuse}");
+  for (const auto* r : {&full, &reuse}) {
+    double err = 0;
+    for (std::size_t i = 0; i < r->x.size(); ++i) err = std::max(err, std::abs(r->x[i] - 0.7 * r->X[i]));
+    EXPECT_LT(err, 1e-8);
+  }
+  std::printf("shrink: factorizations full %d, reuse %d; iterations full %d, reuse %d\n", full.stats.factorizations,
+              reuse.stats.factorizations, full.stats.newton_iterations, reuse.stats.newton_iterations);
+  EXPECT_LT(reuse.stats.factorizations, full.stats.factorizations);
+}
+
+TEST(ShellScene, ReusedTangentGivesTheSamePressurisedSphere) {
+  // A pressure large enough to stretch the sphere by ~4 % (nonlinear membrane response):
+  // modified and full Newton must land on the same equilibrium, whose mean radial
+  // displacement is near the membrane estimate u = p R^2 (1 - nu) / (2 E h) (small-strain,
+  // so only to a few per cent here).
+  const double E = 1.0e6, nu = 0.3, h = 0.02, p = 1.6e3;
+  const std::string body =
+      "    mesh: {generator: icosphere, radius: 1.0, level: 2}\n"
+      "    material: {E: 1.0e6, nu: 0.3}\n"
+      "    thickness: 0.02\n"
+      "    pressure: {type: linear, slope: 1600}\n";
+  const std::string steps = "{type: static, method: load, steps: 4, tolerance: 1e-10";
+  const auto full = run_shell(body, steps + "}");
+  const auto reuse = run_shell(body, steps + ", tangent: reuse}");
+  double diff = 0, u_mean = 0;
+  const std::size_t nodes = full.x.size() / 3;
+  for (std::size_t i = 0; i < full.x.size(); ++i) diff = std::max(diff, std::abs(full.x[i] - reuse.x[i]));
+  for (std::size_t a = 0; a < nodes; ++a) {
+    const double* x = &full.x[3 * a];
+    const double* X = &full.X[3 * a];
+    u_mean += (std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]) - std::sqrt(X[0] * X[0] + X[1] * X[1] + X[2] * X[2])) /
+              double(nodes);
+  }
+  const double u_membrane = p * (1 - nu) / (2 * E * h);
+  std::printf("pressure: u_mean / u_membrane = %.4f, |x_full - x_reuse| = %.2e; factorizations full %d, reuse %d\n",
+              u_mean / u_membrane, diff, full.stats.factorizations, reuse.stats.factorizations);
+  EXPECT_NEAR(u_mean / u_membrane, 1.0, 0.1);
+  EXPECT_LT(diff, 1e-8 * u_membrane);
+  EXPECT_LT(reuse.stats.factorizations, full.stats.factorizations);
+}

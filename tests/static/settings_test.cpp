@@ -52,6 +52,8 @@ TEST(StaticSettings, RefusesInconsistentInputNamingTheKey) {
       {"{type: static, control: {node: 1, near: [0, 0, 0], dof: uy}}", "either control.node or control.near"},
       {"{type: static, min_increment: 0.5, max_increment: 0.1}", "min_increment"},
       {"{type: static, method: arc_lenght}", "method"},
+      {"{type: static, tangent: reuse, tangent_reuse: {contraction: 1.0}}", "tangent_reuse.contraction"},
+      {"{type: static, tangent: reused}", "tangent"},
       // Found only once the model is known: the control DOF is held by a support.
       {"{type: static, method: displacement, control: {node: 0, dof: uy}, increment: -0.01}", "constrained"},
       {"{type: static, method: displacement, control: {node: 7, dof: uy}, increment: -0.01}", "does not exist"},

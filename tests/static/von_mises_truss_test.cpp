@@ -131,7 +131,36 @@ TEST_P(ArcLength, TracesSnapThroughOnTheExactPath) {
 INSTANTIATE_TEST_SUITE_P(Predictors, ArcLength,
                          ::testing::Values("arc_length: {type: spherical, predictor: previous_increment}",
                                            "arc_length: {type: cylindrical, predictor: determinant}",
-                                           "arc_length: {type: spherical, predictor: determinant}, line_search: false"));
+                                           "arc_length: {type: spherical, predictor: determinant}, line_search: false",
+                                           // Modified Newton with automatic refresh.
+                                           "arc_length: {type: spherical, predictor: previous_increment}, tangent: reuse",
+                                           "arc_length: {type: cylindrical, predictor: determinant}, tangent: reuse"));
+
+TEST(VonMisesTruss, ReusedTangentGivesTheSamePathWithFewerFactorizations) {
+  // Displacement control with fixed increments: full and modified Newton (tangent: reuse)
+  // solve for the same deflections, so their loads must agree point by point, and with the
+  // closed form, while the modified iteration factorizes less.
+  const double dw = w_limit / 4;
+  auto integrator = [&](const std::string& tangent) {
+    return "{type: static, method: displacement, adaptive: false, tolerance: 1e-11, t_end: 10, max_iterations: 40, "
+           "increment: " + tendril::format_double(-dw) + ", control: {node: 1, dof: uy}, stop: {displacement: -0.24}, "
+           "tangent: " + tangent + "}";
+  };
+  SceneFixture full_scene(scene(integrator("full"))), reuse_scene(scene(integrator("reuse")));
+  std::unique_ptr<tendril::testing::RecordingRun> full_run, reuse_run;
+  const auto full = trace(full_scene, full_run), reuse = trace(reuse_scene, reuse_run);
+  expect_on_exact_path(reuse);
+  ASSERT_EQ(full.size(), reuse.size());
+  for (std::size_t i = 0; i < full.size(); ++i) {
+    EXPECT_NEAR(reuse[i].w, full[i].w, 1e-12);
+    EXPECT_NEAR(reuse[i].P, full[i].P, 1e-6 * P_max);
+  }
+  EXPECT_LT(reuse_run->stats().factorizations, full_run->stats().factorizations);
+  if (std::getenv("TENDRIL_TEST_VERBOSE"))
+    std::printf("factorizations: full %d, reuse %d; iterations: full %d, reuse %d\n", full_run->stats().factorizations,
+                reuse_run->stats().factorizations, full_run->stats().newton_iterations,
+                reuse_run->stats().newton_iterations);
+}
 
 TEST(VonMisesTruss, DisplacementControlHitsTheLimitLoad) {
   // Fixed increments of a quarter of the limit deflection land one step exactly on the limit
@@ -210,6 +239,8 @@ TEST_P(LoadControl, FailsCleanlyOrJumpsAtTheLimitPoint) {
 
 INSTANTIATE_TEST_SUITE_P(LineSearch, LoadControl,
                          ::testing::Values("line_search: true", "line_search: false",
-                                           "line_search: true, adaptive: false"));
+                                           "line_search: true, adaptive: false",
+                                           "line_search: true, tangent: reuse",
+                                           "line_search: true, adaptive: false, tangent: reuse"));
 
 }  // namespace
