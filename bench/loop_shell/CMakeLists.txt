@@ -27,3 +27,8 @@ add_executable(loop_shell_assembly_speed assembly_speed.cpp)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 target_link_libraries(loop_shell_assembly_speed PRIVATE tendril_core OpenMP::OpenMP_CXX)
 add_dependencies(loop_shell_assembly_speed tendril_loop_shell)
+
+add_executable(loop_shell_sphere_reuse sphere_reuse.cpp)
+target_include_directories(loop_shell_sphere_reuse PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_link_libraries(loop_shell_sphere_reuse PRIVATE tendril_core)
+add_dependencies(loop_shell_sphere_reuse tendril_loop_shell tendril_static)

@@ -140,9 +140,18 @@ NewtonResult Newton::iterate(PathMethod& method, StepProgress& step) {
   const int first_compared = method.line_search_allowed(0) ? 1 : 2;
   auto needs_factorization = [&](int k, double r, double r_previous) {
     if (!opt_.reuse_tangent || !factor_valid_ || method.needs_current_tangent(k)) return true;
-    if ((opt_.refactor_each_step && k == 0) || k == opt_.reuse_iterations) return true;
+    if (opt_.refactor_each_step && k == 0) return true;
     if (sys_.tangent().pattern_id != factor_pattern_) return true;
-    return k >= first_compared && r > opt_.reuse_contraction * r_previous;
+    if (k < first_compared) return false;
+    const double rate = r / r_previous;
+    if (rate > opt_.reuse_contraction) return true;
+    // Past reuse_iterations: keep the factorization only if, at the observed rate, at most
+    // two more iterations reach the tolerance.
+    if (k >= opt_.reuse_iterations && opt_.tolerance > 0.0) {
+      const double target = std::max(opt_.tolerance * force_scale(sys_), roundoff_floor(sys_));
+      return !(rate > 0.0) || r * rate * rate > target;
+    }
+    return false;
   };
   try {
     evaluate(!opt_.reuse_tangent || !factor_valid_ || method.needs_current_tangent(0) || opt_.refactor_each_step);

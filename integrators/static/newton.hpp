@@ -10,8 +10,9 @@
 //  - the residual contracted by less than reuse_contraction in the last iteration
 //    (|R_k| > c |R_k-1|; the first iteration of displacement and arc-length control, which
 //    imposes the step, is not compared);
-//  - the step has taken reuse_iterations iterations without converging (a slow linear rate
-//    would otherwise make adaptive stepping shrink the steps);
+//  - the step has taken reuse_iterations iterations and, at the observed rate, two more
+//    would not reach the tolerance (a slow linear rate would otherwise make adaptive stepping
+//    shrink the steps);
 //  - the previous solve failed (the step is retried from a restored state);
 //  - the tangent's sparsity pattern changed (contact pairs appeared or went);
 //  - the path method needs the current tangent (PathMethod::needs_current_tangent: the
