@@ -16,7 +16,7 @@ void register_types(tendril::Registry& r) {
   s.real("flush_interval", "s", "least wall time between rewrites of the file (always written at the end)")
       .defaults(2.0)
       .non_negative();
-  r.add_observer("probe", "CSV time series of chosen nodes: position, displacement, rotation vector", s,
+  r.add_observer("probe", "CSV time series of chosen nodes: position and displacement of the body point each node stands for (a subdivision surface's limit point), rotation vector", s,
                  [](const tendril::ObserverArgs& a) -> std::unique_ptr<tendril::Observer> {
                    return std::make_unique<tendril::analyses::ProbeObserver>(a);
                  });

@@ -46,7 +46,11 @@ std::vector<int> select_nodes(const Params& params, const Model& model) {
 ProbeObserver::ProbeObserver(const ObserverArgs& args)
     : path_(output_path(args.output_dir, args.params.string("file"))),
       clock_(args.params.real("flush_interval")),
-      nodes_(select_nodes(args.params, args.model)) {}
+      nodes_(select_nodes(args.params, args.model)) {
+  for (int n : nodes_)
+    for (const Body& b : args.model.bodies())
+      if (n >= b.first_node && n < b.first_node + b.num_nodes) points_.push_back(b.element->node_point(n));
+}
 
 void ProbeObserver::make_header(const Model& model) {
   header_ = "step,time,load_factor";
@@ -66,9 +70,16 @@ void ProbeObserver::observe(const Run& run, const StepInfo& info) {
   if (header_.empty()) make_header(model);
   const StateView s = model.view();
   std::string row = std::to_string(info.step) + "," + format_double(info.time) + "," + format_double(info.load_factor);
-  for (int n : nodes_) {
-    const double* x = s.pos(n);
-    const double* X = s.ref_pos(n);
+  for (std::size_t k = 0; k < nodes_.size(); ++k) {
+    const int n = nodes_[k];
+    // The body point the node stands for: the node itself, or e.g. a subdivision surface's
+    // limit point of its control node.
+    double x[3] = {0, 0, 0}, X[3] = {0, 0, 0};
+    for (const NodeWeight& w : points_[k])
+      for (int i = 0; i < 3; ++i) {
+        x[i] += w.weight * s.pos(w.node)[i];
+        X[i] += w.weight * s.ref_pos(w.node)[i];
+      }
     for (int i = 0; i < 3; ++i) row += "," + format_double(x[i]);
     for (int i = 0; i < 3; ++i) row += "," + format_double(x[i] - X[i]);
     if (s.dofs(n) == 6) {

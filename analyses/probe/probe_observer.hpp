@@ -29,6 +29,7 @@ class ProbeObserver : public Observer {
   std::string path_;
   FlushClock clock_;
   std::vector<int> nodes_;
+  std::vector<std::vector<NodeWeight>> points_;  // per probed node: the body point it stands for
   std::string header_;
   std::string body_;
 };

@@ -465,14 +465,24 @@ class SceneBuilder {
             scale = detail::read_time_function(e["scale"], file_, k + ".scale", pr);
             pr.throw_if_any();
           }
+          const Element& element = *model.bodies()[body].element;
           for (int part = 0; part < 2; ++part) {
             const YAML::Node v = e[part == 0 ? "force" : "moment"];
             if (!v) continue;
             for (int c = 0; c < 3; ++c) {
               const double mag = v[c].as<double>();
               if (mag == 0) continue;
-              for (int n : nodes)
-                model.add_load({dof_of(n, 3 * part + c, v, k + (part == 0 ? ".force" : ".moment")), mag, scale});
+              const std::string vk = k + (part == 0 ? ".force" : ".moment");
+              for (int n : nodes) {
+                if (part == 1) {  // moments act on the node's own rotation
+                  model.add_load({dof_of(n, 3 + c, v, vk), mag, scale});
+                  continue;
+                }
+                // A force acts at the body point the node stands for (a subdivision
+                // surface's limit point), i.e. on several nodes with the element's weights.
+                for (const NodeWeight& w : element.node_point(n))
+                  if (w.weight != 0) model.add_load({dof_of(w.node, c, v, vk), mag * w.weight, scale});
+              }
             }
           }
         }

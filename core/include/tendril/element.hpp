@@ -35,6 +35,12 @@ struct ContactPrimitives {
   std::vector<Triangle> triangles;
 };
 
+// One term of a point of the body written over its nodes: x_point = sum of weight * x_node.
+struct NodeWeight {
+  int node;  // global index
+  double weight;
+};
+
 struct ElementArgs {
   const Params& params;
   const Mesh& mesh;
@@ -53,6 +59,13 @@ class Element : public Contribution {
   // Mass: local mass matrices, one per coupling group (same groups as couplings()).
   virtual bool has_mass() const { return false; }
   virtual void mass(const StateView&, LocalSink&) {}
+
+  // The body point that node `node` (global index) stands for, as weights over the body's
+  // nodes (they sum to 1). A force the scene puts on the node acts at this point: its nodal
+  // forces are weight * F. Elements that interpolate their nodes keep the default (the node
+  // itself); a subdivision surface, whose control nodes lie off the surface, returns the
+  // limit-point mask.
+  virtual std::vector<NodeWeight> node_point(int node) const { return {{node, 1.0}}; }
 
   virtual OutputGeometry output(const StateView& state) const;
   virtual ContactPrimitives contact_primitives(const StateView&) const { return {}; }
