@@ -7,6 +7,7 @@ add_library(loop_shell_math STATIC
   loop_basis.cpp
   subdivision_surface.cpp
   boundary_ghosts.cpp
+  limit_mask.cpp
   kirchhoff_love.cpp
   meshes.cpp
   quadrature.cpp)

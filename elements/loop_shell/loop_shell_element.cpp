@@ -68,6 +68,7 @@ LoopShellElement::LoopShellElement(const ElementArgs& args, ShellProperties prop
   if (elements.empty())
     throw Error("loop_shell body '" + args.body_name + "': no triangle has a complete one-ring");
   surface_ = std::make_unique<SubdivisionSurface>(std::move(net), std::move(elements));
+  limit_masks_ = limit_masks(surface_->net());
 
   const auto rule = triangle_rule(props_.quadrature);
   const int nq = int(rule.size());
@@ -348,6 +349,12 @@ double LoopShellElement::enclosed_volume(const StateView& state) const {
   return V;
 }
 
+std::vector<NodeWeight> LoopShellElement::node_point(int node) const {
+  std::vector<NodeWeight> w;
+  for (const auto& [r, v] : limit_masks_[node - first_node()]) w.push_back({first_node() + r, v});
+  return w;
+}
+
 OutputGeometry LoopShellElement::output(const StateView& state) const {
   // The limit surface sampled at the element centroids' strains; points are the control
   // mesh vertices pushed to their limit positions (Loop's limit mask for interior vertices).
@@ -356,38 +363,11 @@ OutputGeometry LoopShellElement::output(const StateView& state) const {
   out.vtk_cell_type = 5;
   out.nodes_per_cell = 3;
   const ControlNet& net = surface_->net();
-  const int nv = net.num_vertices();
-  // Positions of real and ghost vertices.
-  std::vector<std::array<double, 3>> P(nv);
-  for (int i = 0; i < net.num_real; ++i) {
-    const double* x = state.pos(first_node() + i);
-    P[i] = {x[0], x[1], x[2]};
-  }
-  for (int g = 0; g < int(net.ghosts.size()); ++g) {
-    std::array<double, 3> p{0, 0, 0};
-    for (auto& [r, w] : net.ghosts[g])
-      for (int k = 0; k < 3; ++k) p[k] += w * P[r][k];
-    P[net.num_real + g] = p;
-  }
-  std::vector<std::vector<int>> ring(nv);
-  std::vector<int> tri_count(nv, 0);
-  for (const auto& t : net.triangles)
-    for (int k = 0; k < 3; ++k) {
-      ++tri_count[t[k]];
-      for (int j = 1; j < 3; ++j) {
-        const int o = t[(k + j) % 3];
-        if (std::find(ring[t[k]].begin(), ring[t[k]].end(), o) == ring[t[k]].end()) ring[t[k]].push_back(o);
-      }
-    }
   for (int i = 0; i < m.num_nodes(); ++i) {
-    std::array<double, 3> p = P[i];
-    const int nr = int(ring[i].size());
-    if (nr == tri_count[i] && nr >= 3) {  // closed fan: Loop's limit position
-      const double c = 3.0 / 8.0 + 0.25 * std::cos(2 * M_PI / nr);
-      const double beta = (5.0 / 8.0 - c * c) / nr, chi = 1.0 / (3.0 / (8.0 * beta) + nr);
-      for (int k = 0; k < 3; ++k) p[k] *= 1 - nr * chi;
-      for (int o : ring[i])
-        for (int k = 0; k < 3; ++k) p[k] += chi * P[o][k];
+    std::array<double, 3> p{0, 0, 0};
+    for (const auto& [r, w] : limit_masks_[i]) {
+      const double* x = state.pos(first_node() + r);
+      for (int k = 0; k < 3; ++k) p[k] += w * x[k];
     }
     out.points.push_back(p);
   }

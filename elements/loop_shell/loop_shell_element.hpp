@@ -11,6 +11,7 @@
 #include <tendril/element.hpp>
 
 #include "kirchhoff_love.hpp"
+#include "limit_mask.hpp"
 #include "subdivision_surface.hpp"
 
 namespace tendril::loop_shell {
@@ -39,6 +40,8 @@ class LoopShellElement : public Element {
   void evaluate(const StateView& state, LocalSink& sink) override;
   bool has_mass() const override { return props_.density > 0; }
   void mass(const StateView& state, LocalSink& sink) override;
+  // A control node stands for its limit point: point loads act there.
+  std::vector<NodeWeight> node_point(int node) const override;
   OutputGeometry output(const StateView& state) const override;
   ContactPrimitives contact_primitives(const StateView& state) const override;
 
@@ -74,6 +77,7 @@ class LoopShellElement : public Element {
   // Parallel assembly: the halves share no node; the separator runs after them.
   std::vector<int> first_half_, second_half_, separator_;
   int max_nodes_ = 0;
+  std::vector<Weights> limit_masks_;  // per real node, over body-local real nodes
 };
 
 }  // namespace tendril::loop_shell

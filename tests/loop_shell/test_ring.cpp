@@ -13,7 +13,7 @@ TEST(RingMode, SecondModeDeflectionMatchesRingTheory) {
   const double L = 0.5, E = 1.0e6, h = 0.01, p0 = 1e-5, D = E * h * h * h / 12;
   const int nx = 4;
   std::vector<double> ratio;
-  for (int n : {32, 64}) {
+  for (int n : {64, 128}) {
     auto f = [](double v) { return tendril::format_double(v); };
     std::string s = "bodies:\n  - name: ring\n    element: loop_shell\n"
                     "    mesh: {generator: cylinder_patch, radius: 1, length: 0.5, opening: 360, elements: [4, " +
@@ -22,7 +22,10 @@ TEST(RingMode, SecondModeDeflectionMatchesRingTheory) {
                     "      - {plane: {axis: y, at: 0, tol: 1e-9}, fix: [uy]}\n"
                     "      - {plane: {axis: z, at: 0, tol: 1e-9}, fix: [uz]}\n"
                     "      - {near: [0, 0, 1], fix: [ux]}\n    loads:\n";
-    // Nodal loads: p(theta) times each node's share of the surface (trapezoidal along x).
+    // Nodal loads: p(theta) times each node's share of the surface (trapezoidal along x),
+    // acting at the nodes' limit points. What remains is the limit surface's O(h^2) geometry
+    // error (the limit ring of a regular n-gon has a radius ~ (1 - dtheta^2/6) R): -0.5% at
+    // 64 elements around, hence the meshes.
     const double dth = 2 * M_PI / n;
     for (int i = 0; i <= nx; ++i)
       for (int j = 0; j < n; ++j) {
