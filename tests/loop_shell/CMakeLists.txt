@@ -4,6 +4,7 @@ tendril_add_test(loop_shell_math_test
   LIBRARIES loop_shell_math)
 
 tendril_add_test(loop_shell_model_test
-  SOURCES test_sphere.cpp test_plate.cpp test_element_io.cpp test_scene.cpp test_ring.cpp)
+  SOURCES test_sphere.cpp test_plate.cpp test_element_io.cpp test_scene.cpp test_ring.cpp
+          test_linear_benchmarks.cpp)
 add_dependencies(loop_shell_model_test tendril_static tendril_vtk)
 add_dependencies(loop_shell_model_test tendril_loop_shell)

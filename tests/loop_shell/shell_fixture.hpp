@@ -46,6 +46,20 @@ struct ShellModel {
     throw std::runtime_error("Newton did not converge");
   }
 
+  // The geometrically linear solution at time t: one Newton iteration from the reference
+  // state, K(X) u = f. Published linear benchmarks (Scordelis-Lo, pinched cylinder) compare
+  // with this; a full Newton solve adds the geometric nonlinearity.
+  void linear_solve(double t) {
+    system->set_time(t);
+    system->evaluate(true);
+    const auto r = system->residual();
+    const auto fr = system->factorize(system->tangent());
+    if (!fr.ok) throw std::runtime_error("factorization failed: " + fr.message);
+    std::vector<double> dq;
+    system->solve(r, dq);
+    system->apply_increment(dq);
+  }
+
   tendril::StateView view() const { return model.view(); }
   const tendril::Element& body(int b = 0) const { return *model.bodies()[b].element; }
   // Limit-surface positions at the control vertices (the element's output points).
