@@ -8,6 +8,7 @@ add_library(loop_shell_math STATIC
   subdivision_surface.cpp
   boundary_ghosts.cpp
   limit_mask.cpp
+  growth.cpp
   kirchhoff_love.cpp
   meshes.cpp
   quadrature.cpp)

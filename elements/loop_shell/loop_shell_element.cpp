@@ -124,6 +124,19 @@ LoopShellElement::LoopShellElement(const ElementArgs& args, ShellProperties prop
       r.C = voigt_elasticity(K, props_.poisson, r.metric);
       r.weight = weights_[q] * J;
     }
+  if (props_.growth_along) {
+    growth_frames_.resize(reference_.size());
+    const Vec3 d(props_.growth_direction[0], props_.growth_direction[1], props_.growth_direction[2]);
+    for (int e = 0; e < ne; ++e)
+      for (int q = 0; q < nq; ++q) {
+        const SurfacePoint P = surface_point(X.data() - 3 * first_node(), e, q);
+        if (!growth_frame(P.a1, P.a2, d, growth_frames_[std::size_t(e) * nq + q]))
+          throw InputError(args.params.where("growth.direction"),
+                           "the growth direction is normal to the surface of body '" + args.body_name +
+                               "' inside triangle " + std::to_string(surface_->element_triangle(e)) +
+                               ": it has no direction in the surface there");
+      }
+  }
 
   // Two-way split for parallel assembly: sort the elements along the longest extent of the
   // mesh, give each half to one thread, and move the elements of the second half that share
@@ -186,10 +199,16 @@ SurfacePoint LoopShellElement::surface_point(const double* x, int e, int q) cons
   return p;
 }
 
-ReferencePoint LoopShellElement::reference(int e, int q, double s) const {
+ReferencePoint LoopShellElement::reference(int e, int q, const LoadState& L) const {
+  const std::size_t i = std::size_t(e) * weights_.size() + q;
+  ReferencePoint r = reference_[i];
+  if (!growth_frames_.empty() && (L.g1 != 1.0 || L.g2 != 1.0)) {
+    const double K = props_.youngs_modulus * props_.thickness / (1 - props_.poisson * props_.poisson);
+    r = grown_reference(r, growth_frames_[i], L.g1, L.g2, K, props_.poisson);
+  }
   // Isotropic reference scale s: abar -> s^2 abar, bbar -> s bbar, dA -> s^2 dA, and the
   // elasticity tensor (two contravariant metrics squared) -> C / s^4.
-  ReferencePoint r = reference_[std::size_t(e) * weights_.size() + q];
+  const double s = L.s;
   if (s != 1.0) {
     r.metric *= s * s;
     r.curvature *= s;
@@ -202,6 +221,10 @@ ReferencePoint LoopShellElement::reference(int e, int q, double s) const {
 LoopShellElement::LoadState LoopShellElement::loads_at(double t) const {
   LoadState L;
   L.s = props_.reference_scale ? props_.reference_scale->value(t) : 1.0;
+  if (props_.growth_along) {
+    L.g1 = props_.growth_along->value(t);
+    L.g2 = props_.growth_across ? props_.growth_across->value(t) : 1.0;
+  }
   L.p = props_.pressure ? props_.pressure->value(t) : 0.0;
   const double bscale = props_.body_force_scale ? props_.body_force_scale->value(t) : 1.0;
   L.b = bscale * Vec3(props_.body_force[0], props_.body_force[1], props_.body_force[2]);
@@ -238,7 +261,7 @@ void LoopShellElement::element_block(const double* x, int e, const LoadState& L,
     SurfacePoint P;
     P.x = Z.row(0).transpose(); P.a1 = Z.row(1).transpose(); P.a2 = Z.row(2).transpose();
     P.a11 = Z.row(3).transpose(); P.a22 = Z.row(4).transpose(); P.a12 = Z.row(5).transpose();
-    const ReferencePoint ref = reference(e, q, L.s);
+    const ReferencePoint ref = reference(e, q, L);
     PointEnergy pe;
     add_kirchhoff_love(P, ref, props_.thickness, grad, hess, pe);
     en.membrane += pe.membrane;
@@ -316,14 +339,14 @@ void LoopShellElement::evaluate(const StateView& state, LocalSink& sink) {
 void LoopShellElement::mass(const StateView& state, LocalSink& sink) {
   // M_ab = \int rho h N_a N_b dA (consistent) or its row sums on the diagonal (lumped; the
   // box-spline basis is non-negative, so the lumped masses are positive).
-  const double s = props_.reference_scale ? props_.reference_scale->value(state.t) : 1.0;
+  const LoadState L = loads_at(state.t);  // the grown reference carries the grown mass
   const double rh = props_.density * props_.thickness;
   const int nq = int(weights_.size());
   for (int e = 0; e < surface_->num_elements(); ++e) {
     const int n = couplings_.group_size(e), m = 3 * n;
     std::vector<double> M(std::size_t(m) * m, 0.0);
     for (int q = 0; q < nq; ++q) {
-      const double w = rh * reference(e, q, s).weight;
+      const double w = rh * reference(e, q, L).weight;
       const double* N = table(e, q);
       for (int a = 0; a < n; ++a)
         for (int c = 0; c < n; ++c) {
@@ -377,7 +400,7 @@ OutputGeometry LoopShellElement::output(const StateView& state) const {
   // volume enclosed by a closed, outward-oriented limit surface.
   OutputField vol{"enclosed_volume_share", 1, {}};
   const int nq = int(weights_.size());
-  const double s = props_.reference_scale ? props_.reference_scale->value(state.t) : 1.0;
+  const LoadState L = loads_at(state.t);
   for (int e = 0; e < surface_->num_elements(); ++e) {
     const auto& t = net.triangles[surface_->element_triangle(e)];
     out.cells.insert(out.cells.end(), t.begin(), t.end());
@@ -385,7 +408,7 @@ OutputGeometry LoopShellElement::output(const StateView& state) const {
     // abar^ab beta_ab (area strain and change of twice the mean curvature), energy densities
     // per reference area.
     const SurfacePoint P = surface_point(state.x, e, 0);
-    const ReferencePoint ref = reference(e, 0, s);
+    const ReferencePoint ref = reference(e, 0, L);
     const Strains st = strains(P, ref);
     Eigen::Matrix2d A;
     A << ref.metric(0), ref.metric(2), ref.metric(2), ref.metric(1);

@@ -10,6 +10,7 @@
 
 #include <tendril/element.hpp>
 
+#include "growth.hpp"
 #include "kirchhoff_love.hpp"
 #include "limit_mask.hpp"
 #include "subdivision_surface.hpp"
@@ -23,6 +24,10 @@ struct ShellProperties {
   bool boundary_ghosts = true;       // extrapolated ghosts beyond open edges (boundary_ghosts.hpp)
   TimeFunctionPtr pressure;          // follower pressure p(t), potential -p V
   TimeFunctionPtr reference_scale;   // isotropic reference scale s(t)
+  // Anisotropic in-plane growth (growth.hpp): g1(t) along the direction projected onto the
+  // surface, g2(t) across it; off when growth_along is null.
+  TimeFunctionPtr growth_along, growth_across;
+  std::array<double, 3> growth_direction{1, 0, 0};
   std::array<double, 3> body_force{0, 0, 0};  // dead load per reference area (N/m^2)
   TimeFunctionPtr body_force_scale;
 };
@@ -55,7 +60,7 @@ class LoopShellElement : public Element {
     int shape = 0;        // index of the first quadrature point's table in tables_
     bool shared = false;  // uses the shared regular table
   };
-  struct LoadState { double s = 1, p = 0; Vec3 b = Vec3::Zero(); bool body = false; };
+  struct LoadState { double s = 1, g1 = 1, g2 = 1, p = 0; Vec3 b = Vec3::Zero(); bool body = false; };
   struct Energies { double membrane = 0, bending = 0, pressure = 0, body = 0; };
   LoadState loads_at(double t) const;
   template <int N>
@@ -64,7 +69,8 @@ class LoopShellElement : public Element {
   // Shape functions at one quadrature point: 6 rows (N, N_1, N_2, N_11, N_22, N_12) x n.
   const double* table(int e, int q) const;
   SurfacePoint surface_point(const double* x, int e, int q) const;
-  ReferencePoint reference(int e, int q, double s) const;
+  // The stress-free state at a quadrature point: mesh geometry, grown, then scaled by s.
+  ReferencePoint reference(int e, int q, const LoadState& L) const;
 
   ShellProperties props_;
   std::unique_ptr<SubdivisionSurface> surface_;
@@ -74,6 +80,7 @@ class LoopShellElement : public Element {
   std::vector<double> tables_;             // other patches
   std::vector<ElementData> data_;
   std::vector<ReferencePoint> reference_;  // per element and quadrature point, at s = 1
+  std::vector<GrowthFrame> growth_frames_; // per element and quadrature point, if growth is on
   // Parallel assembly: the halves share no node; the separator runs after them.
   std::vector<int> first_half_, second_half_, separator_;
   int max_nodes_ = 0;

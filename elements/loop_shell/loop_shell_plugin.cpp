@@ -43,6 +43,14 @@ Schema shell_schema() {
                   "isotropic reference scale s(t): the stress-free surface is s(t) times the mesh "
                   "(s < 1 shrinks, s > 1 grows)")
       .defaults(make_constant(1.0));
+  s.add("growth.direction", ParamType::RealList, "-",
+        "anisotropic in-plane growth: spatial direction whose projection onto the surface is e1 "
+        "(growth.along acts along e1, growth.across along n x e1)")
+      .optional()
+      .size(3);
+  s.time_function("growth.along", "-", "growth stretch g1(t) of the reference along e1 (needs growth.direction)")
+      .optional();
+  s.time_function("growth.across", "-", "growth stretch g2(t) of the reference across e1 (default 1)").optional();
   return s;
 }
 
@@ -60,6 +68,19 @@ std::unique_ptr<Element> make_shell(const ElementArgs& args) {
   props.boundary_ghosts = p.string("edges") == "ghosts";
   props.pressure = p.time_function("pressure");
   props.reference_scale = p.time_function("reference_scale");
+  if (p.has("growth.direction")) {
+    if (!p.has("growth.along") && !p.has("growth.across"))
+      throw InputError(p.where("growth.direction"), "growth.direction needs growth.along and/or growth.across");
+    const auto& d = p.reals("growth.direction");
+    if (!(std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) > 0))
+      throw InputError(p.where("growth.direction"), "the growth direction must not be zero");
+    props.growth_direction = {d[0], d[1], d[2]};
+    props.growth_along = p.has("growth.along") ? p.time_function("growth.along") : make_constant(1.0);
+    if (p.has("growth.across")) props.growth_across = p.time_function("growth.across");
+  } else {
+    for (const char* key : {"growth.along", "growth.across"})
+      if (p.has(key)) throw InputError(p.where(key), std::string(key) + " needs growth.direction (the direction e1 in the surface)");
+  }
   const auto& b = p.reals("body_force");
   props.body_force = {b[0], b[1], b[2]};
   props.body_force_scale = p.time_function("body_force_scale");
@@ -191,6 +212,17 @@ bodies:
     material: {E: 1.0e6, nu: 0.3, density: 100}
     mass: consistent
     thickness: 0.02
+)", 2e-2});
+  // Anisotropic growth along an oblique direction: the grown reference differs from the mesh
+  // in metric and curvature at every point.
+  r.add_sample("loop_shell", {"cylinder_patch_anisotropic_growth", R"(
+bodies:
+  - name: panel
+    element: loop_shell
+    mesh: {generator: cylinder_patch, radius: 1.0, length: 0.8, opening: 60, elements: [4, 3]}
+    material: {E: 1.0e6, nu: 0.3}
+    thickness: 0.02
+    growth: {direction: [1, 0.4, 0.2], along: 1.15, across: 0.9}
 )", 2e-2});
 }
 
