@@ -434,8 +434,9 @@ OutputGeometry LoopShellElement::output(const StateView& state) const {
 }
 
 ContactPrimitives LoopShellElement::contact_primitives(const StateView&) const {
-  // Control-mesh triangles of the elements with the sheet thickness (the kernel's triangle
-  // primitive is defined on nodes; the limit surface lies within O(h_mesh^2) of it).
+  // The elements' control triangles with the sheet thickness. Contact models place each
+  // vertex at the node's point (node_point: its limit point), so the triangles' corners lie
+  // on the limit surface; between them the flat triangle is within O(h_mesh^2) of it.
   ContactPrimitives c;
   const ControlNet& net = surface_->net();
   for (int e = 0; e < surface_->num_elements(); ++e) {

@@ -23,6 +23,16 @@ void register_types(tendril::Registry& r) {
                 "    mesh: {generator: arc, radius: 1.02, angle: 1.0, elements: 4}\n"
                 "interactions:\n  - {type: rigid_cavity, radius: 1.0, stiffness: 1.0e5}\n",
                 0.005, false, 1e-6});
+  // A subdivision shell: each node's wall contact acts at its limit point, shared by the
+  // node's ring. The limit sphere of this level-1 net has a mean radius of 0.913, so part of
+  // the limit points overlap the wall and part do not.
+  r.add_sample("rigid_cavity",
+               {"shell_limit_points_through_wall",
+                "bodies:\n"
+                "  - name: shell\n    element: loop_shell\n    material: {E: 1.0e6}\n    thickness: 0.01\n"
+                "    mesh: {generator: icosphere, radius: 1.0, level: 1}\n"
+                "interactions:\n  - {type: rigid_cavity, radius: 0.915, stiffness: 1.0e5}\n",
+                0.005, false, 1e-6});
 }
 
 }  // namespace

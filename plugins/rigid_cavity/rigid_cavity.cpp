@@ -21,7 +21,16 @@ RigidCavity::RigidCavity(const InteractionArgs& a) : bodies_(a.bodies) {
   if (k_given_ == 0 && E_ == 0)
     throw InputError(a.params.origin(), "give either 'stiffness' (N/m^1.5) or the Hertz modulus 'wall.E' (Pa) of the cavity contact");
   for (const auto& b : bodies_)
-    for (int n = 0; n < b.num_nodes; ++n) groups_.add({b.first_node + n});
+    for (int n = 0; n < b.num_nodes; ++n) {
+      std::vector<int> nodes;
+      std::vector<double> w;
+      for (const NodeWeight& nw : b.element->node_point(b.first_node + n)) {
+        nodes.push_back(nw.node);
+        w.push_back(nw.weight);
+      }
+      groups_.add(nodes.data(), int(nodes.size()));
+      weights_.push_back(std::move(w));
+    }
   radius_.assign(groups_.size(), 0.0);
 }
 
@@ -52,27 +61,41 @@ void RigidCavity::update(const StateView& s) {
 void RigidCavity::evaluate(const StateView& s, LocalSink& sink) {
   const double R = R_ * scale_->value(s.t);
   contacts_ = 0;
-  double f[6], K[36];
+  std::vector<double> f, K;
+  std::vector<int> offset;
   for (int g = 0; g < groups_.size(); ++g) {
-    const int node = groups_.group(g)[0];
-    const double* x = s.pos(node);
+    const int* nodes = groups_.group(g);
+    const int count = groups_.group_size(g);
+    const std::vector<double>& w = weights_[g];
+    double x[3] = {0, 0, 0};
+    for (int k = 0; k < count; ++k)
+      for (int i = 0; i < 3; ++i) x[i] += w[k] * s.pos(nodes[k])[i];
     const double d[3] = {x[0] - center_[0], x[1] - center_[1], x[2] - center_[2]};
     const double rho = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
     const double delta = rho + radius_[g] - R;
     if (delta <= 0 || rho == 0) continue;
     ++contacts_;
-    const WallLaw w = hertz_wall(stiffness_for(radius_[g]), delta);
+    const WallLaw law = hertz_wall(stiffness_for(radius_[g]), delta);
     const double n[3] = {d[0] / rho, d[1] / rho, d[2] / rho};
-    const int m = s.dofs(node);
-    std::fill(f, f + m, 0.0);
-    std::fill(K, K + m * m, 0.0);
-    // g = E'(delta) n;  K = E'' n n^T + (E' / rho) (I - n n^T)
-    for (int i = 0; i < 3; ++i) {
-      f[i] = w.first * n[i];
-      for (int j = 0; j < 3; ++j) K[i * m + j] = w.second * n[i] * n[j] + w.first / rho * ((i == j) - n[i] * n[j]);
+    // Local DOFs node by node; only the translations of the point's nodes see the wall.
+    offset.assign(count + 1, 0);
+    for (int k = 0; k < count; ++k) offset[k + 1] = offset[k] + s.dofs(nodes[k]);
+    const int m = offset[count];
+    f.assign(m, 0.0);
+    K.assign(std::size_t(m) * m, 0.0);
+    // At the point: g = E'(delta) n,  K = E'' n n^T + (E' / rho) (I - n n^T); to the nodes
+    // with the point's weights, g_k = w_k g and K_kl = w_k w_l K.
+    double Kp[3][3];
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) Kp[i][j] = law.second * n[i] * n[j] + law.first / rho * ((i == j) - n[i] * n[j]);
+    for (int k = 0; k < count; ++k) {
+      for (int i = 0; i < 3; ++i) f[offset[k] + i] = w[k] * law.first * n[i];
+      for (int l = 0; l < count; ++l)
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j) K[std::size_t(offset[k] + i) * m + offset[l] + j] = w[k] * w[l] * Kp[i][j];
     }
-    sink.add_energy(0, w.energy);
-    sink.add(g, sink.request().force ? f : nullptr, sink.request().tangent ? K : nullptr);
+    sink.add_energy(0, law.energy);
+    sink.add(g, sink.request().force ? f.data() : nullptr, sink.request().tangent ? K.data() : nullptr);
   }
 }
 

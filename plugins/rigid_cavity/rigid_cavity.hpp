@@ -5,6 +5,11 @@
 // a Hertz repulsion with energy (2/5) k delta^(5/2) pushes it back (force k delta^(3/2),
 // Johnson 1985: sphere on a flat rigid wall, k = 4/3 E* sqrt(r), E* = E / (1 - nu^2)).
 // Frictionless; node-based, so element lengths should not exceed the contact radius by much.
+// A node is placed at the body point it stands for (Element::node_point): the node itself on
+// a beam, the limit point of a control node on a subdivision shell, whose wall force is then
+// shared by the node's ring with the limit-mask weights.
+#include <vector>
+
 #include <tendril/interaction.hpp>
 
 namespace tendril::cavity {
@@ -27,7 +32,8 @@ class RigidCavity final : public ContactModel {
  private:
   double stiffness_for(double r) const;
   std::vector<BodyRef> bodies_;
-  CouplingList groups_;          // one single-node group per covered node (fixed topology)
+  CouplingList groups_;          // one group per covered node: the nodes of its point (fixed topology)
+  std::vector<std::vector<double>> weights_;  // per group, the weights of the group's nodes
   std::vector<double> radius_;   // contact radius per group
   double center_[3];
   double R_;

@@ -1,2 +1,2 @@
 tendril_add_test(test_rigid_cavity SOURCES rigid_cavity_test.cpp)
-add_dependencies(test_rigid_cavity tendril_rigid_cavity tendril_reissner_beam tendril_static)
+add_dependencies(test_rigid_cavity tendril_rigid_cavity tendril_reissner_beam tendril_loop_shell tendril_static)

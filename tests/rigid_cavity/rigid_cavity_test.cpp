@@ -86,3 +86,58 @@ TEST(RigidCavity, ScenesWithoutTheCavityDoNotLoadIt) {
 }
 
 }  // namespace
+
+namespace {
+
+// A pressurised subdivision-surface sphere inflated against the cavity wall: the wall acts at
+// the limit points of the control nodes (where the surface is), not at the control points,
+// which lie outside a convex limit surface (by 2.3% of R on this level-2 net: its limit
+// sphere has radius 0.958 for control points at 0.98).
+TEST(RigidCavity, InflatedShellTouchesTheWallWithItsLimitSurface) {
+  const double Rc = 1.0, R0 = 0.98, h = 0.01;
+  const std::string text = R"(
+bodies:
+  - name: balloon
+    element: loop_shell
+    mesh: {generator: icosphere, radius: 0.98, level: 2}
+    material: {E: 1.0e6, nu: 0.3}
+    thickness: 0.01
+    pressure: {type: linear, slope: 2000}
+    boundary:
+      - {near: [0, 0, 0.98], fix: [ux, uy]}
+      - {near: [0, 0, -0.98], fix: [ux, uy]}
+      - {plane: {axis: y, at: 0, tol: 1e-9}, fix: [uy]}
+      - {near: [0.93203, 0.30284, 0], fix: [uz]}
+interactions:
+  - {type: rigid_cavity, radius: 1.0, stiffness: 1.0e7}
+integrator: {type: static, method: load, steps: 20, tolerance: 1e-10}
+)";
+  tendril::Registry reg;
+  tendril::PluginLoader loader(reg);
+  tendril::SceneOptions opt;
+  opt.output_dir = (std::filesystem::temp_directory_path() / "tendril_rigid_cavity_shell").string();
+  auto s = tendril::load_scene_text(text, "shell in cavity", opt, loader);
+  tendril::run_scene(*s, loader, false);
+  const tendril::Element& shell = *s->model.bodies()[0].element;
+  const auto out = shell.output(s->model.view());  // points: the limit positions
+  const auto& x = s->model.state().x;
+  double lo = 1e9, hi = 0, control_lo = 1e9;
+  for (std::size_t i = 0; i < out.points.size(); ++i) {
+    const auto& p = out.points[i];
+    const double rho = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+    lo = std::min(lo, rho);
+    hi = std::max(hi, rho);
+    control_lo = std::min(control_lo, std::sqrt(x[3 * i] * x[3 * i] + x[3 * i + 1] * x[3 * i + 1] + x[3 * i + 2] * x[3 * i + 2]));
+  }
+  // Free inflation at this pressure would add u = pR^2(1-nu)/(2Eh) ~ 0.064 to the radius: the
+  // wall stops every limit point at Rc - h/2, up to the Hertz overlap (~(F/k)^(2/3) ~ 5e-4).
+  double contacts = 0;
+  for (const auto& [name, v] : s->model.interactions()[0].model->statistics()) if (name == "contacts") contacts = v;
+  ASSERT_EQ(contacts, 162.0) << "the pressure must push every node's point into the wall";
+  EXPECT_NEAR(lo, Rc - h / 2, 1.5e-3);
+  EXPECT_NEAR(hi, Rc - h / 2, 1.5e-3);
+  EXPECT_GT(control_lo, Rc - h / 2 + 0.01) << "the control points are outside the limit surface";
+  EXPECT_LT(R0, Rc - h / 2);
+}
+
+}  // namespace
