@@ -110,7 +110,11 @@ std::string SummaryObserver::render(const Run& run, Status status) const {
   for (std::size_t i = 0; i < model.bodies().size(); ++i) {
     const Body& b = model.bodies()[i];
     j += std::string(i ? "," : "") + "\n      {" + key("name") + json_string(b.name) + ", " + key("element") +
-         json_string(b.element_type) + ", " + key("nodes") + json_number((long long)b.num_nodes) + "}";
+         json_string(b.element_type) + ", " + key("nodes") + json_number((long long)b.num_nodes) + ", " +
+         key("quantities") + "{";
+    const auto q = b.element->quantities(model.view());
+    for (std::size_t k = 0; k < q.size(); ++k) j += std::string(k ? ", " : "") + key(q[k].first) + json_number(q[k].second);
+    j += "}}";
   }
   j += model.bodies().empty() ? "],\n" : "\n    ],\n";
   j += "    " + key("interactions") + "[";

@@ -378,6 +378,21 @@ std::vector<NodeWeight> LoopShellElement::node_point(int node) const {
   return w;
 }
 
+double LoopShellElement::area(const StateView& state) const {
+  double A = 0;
+  const int nq = int(weights_.size());
+  for (int e = 0; e < surface_->num_elements(); ++e)
+    for (int q = 0; q < nq; ++q) {
+      const SurfacePoint P = surface_point(state.x, e, q);
+      A += weights_[q] * P.a1.cross(P.a2).norm();
+    }
+  return A;
+}
+
+std::vector<std::pair<std::string, double>> LoopShellElement::quantities(const StateView& state) const {
+  return {{"enclosed_volume", enclosed_volume(state)}, {"area", area(state)}};
+}
+
 OutputGeometry LoopShellElement::output(const StateView& state) const {
   // The limit surface sampled at the element centroids' strains; points are the control
   // mesh vertices pushed to their limit positions (Loop's limit mask for interior vertices).

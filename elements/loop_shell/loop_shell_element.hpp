@@ -50,8 +50,11 @@ class LoopShellElement : public Element {
   OutputGeometry output(const StateView& state) const override;
   ContactPrimitives contact_primitives(const StateView& state) const override;
 
+  // enclosed_volume (the V of the pressure potential) and area of the limit surface.
+  std::vector<std::pair<std::string, double>> quantities(const StateView& state) const override;
   // Volume enclosed by the limit surface (meaningful for closed, outward-oriented surfaces).
   double enclosed_volume(const StateView& state) const;
+  double area(const StateView& state) const;  // of the current limit surface
   int separator_size() const { return int(separator_.size()); }
   int num_irregular() const;
 

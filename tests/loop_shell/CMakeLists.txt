@@ -6,5 +6,5 @@ tendril_add_test(loop_shell_math_test
 tendril_add_test(loop_shell_model_test
   SOURCES test_sphere.cpp test_plate.cpp test_element_io.cpp test_scene.cpp test_ring.cpp
           test_linear_benchmarks.cpp test_growth.cpp)
-add_dependencies(loop_shell_model_test tendril_static tendril_vtk)
+add_dependencies(loop_shell_model_test tendril_static tendril_vtk tendril_quantities)
 add_dependencies(loop_shell_model_test tendril_loop_shell)

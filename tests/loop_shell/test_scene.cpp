@@ -2,6 +2,9 @@
 // (load stepping), VTK output.
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <vector>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -45,5 +48,52 @@ TEST(ShellScene, ShrinkingSphereThroughTheStaticIntegrator) {
     vtk_files += ext == ".vtu" || ext == ".vtp" || ext == ".vtk";
   }
   EXPECT_GE(vtk_files, 1);
+  std::filesystem::remove_all(dir);
+}
+
+// The `quantities` observer's time series of a pressurised sphere: the enclosed volume and the
+// area grow as (1 + u/R)^3 and (1 + u/R)^2 with the membrane solution u = pR^2(1-nu)/(2Eh).
+TEST(ShellScene, QuantitiesObserverRecordsVolumeAndAreaOfAPressurisedSphere) {
+  const auto dir = std::filesystem::temp_directory_path() / "loop_shell_quantities_test";
+  std::filesystem::remove_all(dir);
+  const double R = 1.0, E = 1.0e6, nu = 0.3, h = 0.02, p = 50.0;
+  const std::string yaml =
+      "bodies:\n"
+      "  - name: sphere\n"
+      "    element: loop_shell\n"
+      "    mesh: {generator: icosphere, radius: 1.0, level: 3}\n"
+      "    material: {E: 1.0e6, nu: 0.3}\n"
+      "    thickness: 0.02\n"
+      "    pressure: {type: linear, slope: 50}\n" +
+      shell_test::sphere_supports(1.0) +
+      "integrator: {type: static, method: load, steps: 2, adaptive: false, tolerance: 1e-10}\n"
+      "observers:\n"
+      "  - {type: quantities}\n"
+      "output: " + dir.string() + "\n";
+  tendril::Registry registry;
+  tendril::PluginLoader loader(registry);
+  auto scene = tendril::load_scene_text(yaml, "balloon.yaml", {}, loader);
+  tendril::run_scene(*scene, loader, false);
+  std::ifstream in(dir / "quantities.csv");
+  std::string header, line, last, first;
+  std::getline(in, header);
+  EXPECT_EQ(header, "step,time,load_factor,sphere.enclosed_volume,sphere.area");
+  std::getline(in, first);
+  while (std::getline(in, line)) last = line;
+  auto columns = [](const std::string& row) {
+    std::vector<double> v;
+    std::stringstream ss(row);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) v.push_back(std::stod(cell));
+    return v;
+  };
+  const auto a = columns(first), b = columns(last);
+  ASSERT_EQ(a.size(), 5u);
+  ASSERT_EQ(b.size(), 5u);
+  EXPECT_EQ(a[1], 0.0);
+  EXPECT_EQ(b[1], 1.0);
+  const double u = p * R * R * (1 - nu) / (2 * E * h);  // 8.75e-4 R
+  EXPECT_NEAR(b[3] / a[3] - 1, 3 * u / R, 0.05 * 3 * u / R);
+  EXPECT_NEAR(b[4] / a[4] - 1, 2 * u / R, 0.05 * 2 * u / R);
   std::filesystem::remove_all(dir);
 }

@@ -2,6 +2,7 @@
 // An Element is one body: a set of finite elements of one kind evaluated in one loop.
 #include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tendril/contribution.hpp"
@@ -66,6 +67,10 @@ class Element : public Contribution {
   // itself); a subdivision surface, whose control nodes lie off the surface, returns the
   // limit-point mask.
   virtual std::vector<NodeWeight> node_point(int node) const { return {{node, 1.0}}; }
+
+  // Observer-facing scalar quantities of the body at a state, by name (e.g. a closed
+  // shell's enclosed volume); the `quantities` observer writes them as a time series.
+  virtual std::vector<std::pair<std::string, double>> quantities(const StateView&) const { return {}; }
 
   virtual OutputGeometry output(const StateView& state) const;
   virtual ContactPrimitives contact_primitives(const StateView&) const { return {}; }

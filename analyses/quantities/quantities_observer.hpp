@@ -1,0 +1,35 @@
+#pragma once
+// `quantities` observer: a CSV time series of the bodies' scalar quantities
+// (Element::quantities, e.g. <shell>.enclosed_volume, <shell>.area) and the interactions'
+// statistics (e.g. <cavity>.contacts).
+//   step,time,load_factor,<body.quantity>...,<interaction.statistic>...
+// Columns are those of the first observation; a name that appears later adds a column, with
+// empty cells in the rows before it.
+#include <string>
+#include <vector>
+
+#include <tendril/flush_clock.hpp>
+#include <tendril/run.hpp>
+
+namespace tendril::analyses {
+
+class QuantitiesObserver : public Observer {
+ public:
+  explicit QuantitiesObserver(const ObserverArgs& args);
+  void observe(const Run& run, const StepInfo& info) override;
+  void end(const Run& run, bool success) override;
+
+ private:
+  struct Row {
+    std::string lead;             // step,time,load_factor
+    std::vector<double> values;   // by column; NaN: not reported in this row
+  };
+  void flush();
+
+  std::string path_;
+  FlushClock clock_;
+  std::vector<std::string> columns_;
+  std::vector<Row> rows_;
+};
+
+}  // namespace tendril::analyses
