@@ -75,3 +75,33 @@ TEST(ClosedSphere, ShrunkReferenceIsStressFreeAndScaled) {
     EXPECT_LT(std::abs(m.energy_part("sphere.bending")), 1e-18) << "s = " << s;
   }
 }
+
+TEST(ClosedSphere, VeryThinSheetsStayWellConditioned) {
+  // Hard case: R/h up to 1e4, where bending is 1e-8 of stretching. Newton still converges in
+  // a few iterations (the factorization sees the full stiffness contrast) and the mean radial
+  // displacement still matches the membrane solution.
+  const double R = 1.0, E = 1.0e7, nu = 0.3;
+  for (double h : {1e-3, 1e-4}) {
+    const double p = 2 * E * h * 1e-5 / (1 - nu);  // u = 1e-5 R
+    const double u_scale = p * R * R * (1 - nu) / (2 * E * h);
+    ShellModel m(sphere_scene(4, R, E, nu, h, "    pressure: " + tendril::format_double(p) + "\n"));
+    const auto ref = m.limit_points();
+    const int iterations = m.newton(1.0, 1e-8, u_scale);
+    const auto cur = m.limit_points();
+    double max_err = 0, mean_err = 0;
+    for (std::size_t i = 0; i < ref.size(); ++i) {
+      const double Ri = shell_test::norm(ref[i]);
+      const double u_exact = p * Ri * Ri * (1 - nu) / (2 * E * h);
+      const double e = (shell_test::norm(cur[i]) - Ri - u_exact) / u_exact;
+      max_err = std::max(max_err, std::abs(e));
+      mean_err += e / double(ref.size());
+    }
+    std::printf("R/h = %.0e: %d Newton iterations, radial displacement error max %.3e, mean %.3e\n", R / h, iterations,
+                max_err, mean_err);
+    EXPECT_LE(iterations, 4) << "R/h = " << R / h;
+    EXPECT_LT(std::abs(mean_err), 2e-3) << "R/h = " << R / h;
+    // Pointwise, a membrane-dominated thin sphere follows the ~1e-3 radius variation of the
+    // limit surface (u ~ local R^2): about 10% here, bounded, not growing with R/h.
+    EXPECT_LT(max_err, 0.15) << "R/h = " << R / h;
+  }
+}
