@@ -10,7 +10,9 @@
 
 #include <tendril/element.hpp>
 
+#include "growth.hpp"
 #include "kirchhoff_love.hpp"
+#include "limit_mask.hpp"
 #include "parallel_split.hpp"
 #include "subdivision_surface.hpp"
 
@@ -23,6 +25,10 @@ struct ShellProperties {
   bool boundary_ghosts = true;       // extrapolated ghosts beyond open edges (boundary_ghosts.hpp)
   TimeFunctionPtr pressure;          // follower pressure p(t), potential -p V
   TimeFunctionPtr reference_scale;   // isotropic reference scale s(t)
+  // Anisotropic in-plane growth (growth.hpp): g1(t) along the direction projected onto the
+  // surface, g2(t) across it; off when growth_along is null.
+  TimeFunctionPtr growth_along, growth_across;
+  std::array<double, 3> growth_direction{1, 0, 0};
   std::array<double, 3> body_force{0, 0, 0};  // dead load per reference area (N/m^2)
   TimeFunctionPtr body_force_scale;
 };
@@ -40,11 +46,16 @@ class LoopShellElement : public Element {
   void evaluate(const StateView& state, LocalSink& sink) override;
   bool has_mass() const override { return props_.density > 0; }
   void mass(const StateView& state, LocalSink& sink) override;
+  // A control node stands for its limit point: point loads act there.
+  std::vector<NodeWeight> node_point(int node) const override;
   OutputGeometry output(const StateView& state) const override;
   ContactPrimitives contact_primitives(const StateView& state) const override;
 
+  // enclosed_volume (the V of the pressure potential) and area of the limit surface.
+  std::vector<std::pair<std::string, double>> quantities(const StateView& state) const override;
   // Volume enclosed by the limit surface (meaningful for closed, outward-oriented surfaces).
   double enclosed_volume(const StateView& state) const;
+  double area(const StateView& state) const;  // of the current limit surface
   int num_irregular() const;
 
  private:
@@ -52,7 +63,7 @@ class LoopShellElement : public Element {
     int shape = 0;        // index of the first quadrature point's table in tables_
     bool shared = false;  // uses the shared regular table
   };
-  struct LoadState { double s = 1, p = 0; Vec3 b = Vec3::Zero(); bool body = false; };
+  struct LoadState { double s = 1, g1 = 1, g2 = 1, p = 0; Vec3 b = Vec3::Zero(); bool body = false; };
   struct Energies { double membrane = 0, bending = 0, pressure = 0, body = 0; };
   LoadState loads_at(double t) const;
   template <int N>
@@ -61,7 +72,8 @@ class LoopShellElement : public Element {
   // Shape functions at one quadrature point: 6 rows (N, N_1, N_2, N_11, N_22, N_12) x n.
   const double* table(int e, int q) const;
   SurfacePoint surface_point(const double* x, int e, int q) const;
-  ReferencePoint reference(int e, int q, double s) const;
+  // The stress-free state at a quadrature point: mesh geometry, grown, then scaled by s.
+  ReferencePoint reference(int e, int q, const LoadState& L) const;
 
   ShellProperties props_;
   std::unique_ptr<SubdivisionSurface> surface_;
@@ -71,8 +83,10 @@ class LoopShellElement : public Element {
   std::vector<double> tables_;             // other patches
   std::vector<ElementData> data_;
   std::vector<ReferencePoint> reference_;  // per element and quadrature point, at s = 1
+  std::vector<GrowthFrame> growth_frames_; // per element and quadrature point, if growth is on
   ParallelPhases split_;  // parallel assembly (parallel_split.hpp)
   int max_nodes_ = 0;
+  std::vector<Weights> limit_masks_;  // per real node, over body-local real nodes
 };
 
 }  // namespace tendril::loop_shell

@@ -134,9 +134,10 @@ NewtonResult Newton::iterate(PathMethod& method, StepProgress& step) {
   method.begin(step);
   sys_.set_time(step.t0 + step.dt);
   // Whether iteration k factorizes (see newton.hpp): always in full Newton; with reuse when the
-  // kept factorization is missing, stale in pattern, not what the method needs, or when the
-  // residual contracted too little or the step takes long. The first iteration of displacement and arc-length
-  // control imposes the step (the residual grows from ~0), so it is not compared.
+  // kept factorization is missing, stale in pattern or not what the method needs, or when the
+  // residual contracted too little or the step takes long. The first iteration of
+  // displacement and arc-length control imposes the step (the residual grows from ~0), so it
+  // is not compared.
   const int first_compared = method.line_search_allowed(0) ? 1 : 2;
   auto needs_factorization = [&](int k, double r, double r_previous) {
     if (!opt_.reuse_tangent || !factor_valid_ || method.needs_current_tangent(k)) return true;
