@@ -39,3 +39,4 @@ tendril_add_plugin(loop_shell
   TYPES "element loop_shell" "mesh_generator icosphere" "mesh_generator rectangle"
         "mesh_generator cylinder_patch" "mesh_generator obj_triangles"
   LIBRARIES loop_shell_math OpenMP::OpenMP_CXX)
+set_source_files_properties(loop_shell_element.cpp kirchhoff_love.cpp PROPERTIES COMPILE_OPTIONS -O3)

@@ -34,7 +34,9 @@ void contract(const TangentPoints& p, double* __restrict A, double* __restrict B
       }
       for (int a = 0; a < n; ++a) A[(2 * q + k) * n + a] = T[(1 + k) * n + a];
     }
-    // Normal block: Q = Tr^T c Tr (Tr: rows 3..5 of T), into S as 1/2 n_i n_j Q(a, b).
+    // Normal block: Q = Tr^T c Tr (Tr: rows 3..5 of T), into S. K = S + S^T gives the (i, j)
+    // block S_ij + S_ji^T and Q is symmetric, so n_i n_j Q(a, b) goes into S_ij for i < j only
+    // and half of it into S_ii.
     const double* __restrict C = p.normal_block[q];
     for (int k = 0; k < 3; ++k)
       for (int b = 0; b < n; ++b)
@@ -44,7 +46,9 @@ void contract(const TangentPoints& p, double* __restrict A, double* __restrict B
         Q[a * n + b] = T[3 * n + a] * CT[b] + T[4 * n + a] * CT[n + b] + T[5 * n + a] * CT[2 * n + b];
     const double* nv = p.normal[q];
     for (int ij = 0; ij < 9; ++ij) {
-      const double c = 0.5 * nv[ij / 3] * nv[ij % 3];
+      const int i = ij / 3, j = ij % 3;
+      if (j < i) continue;
+      const double c = (i == j ? 0.5 : 1.0) * nv[i] * nv[j];
       for (int a = 0; a < n; ++a) {
         double* __restrict Sa = S + a * w + ij * n;
         const double* __restrict Qa = Q + a * n;
