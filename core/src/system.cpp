@@ -82,8 +82,11 @@ void System::rebuild_pattern() {
   const int n = model_.num_equations();
   auto& maps = assembly_->maps;
   maps.assign(contribs.size(), {});
-  std::vector<std::vector<int>> cols(n);
-  for (int e = 0; e < n; ++e) cols[e].push_back(e);  // every equation keeps its diagonal
+  // Which nodes each node is coupled with, over all groups (a group couples every DOF of its
+  // nodes, so the pattern follows from node pairs: far fewer than DOF pairs, each pair listed
+  // once per group that holds it).
+  const int num_nodes = model_.num_nodes();
+  std::vector<std::vector<int>> coupled(num_nodes);
   // Local DOF lists of every group.
   for (std::size_t c = 0; c < contribs.size(); ++c) {
     const CouplingList& cl = contribs[c]->couplings();
@@ -92,25 +95,38 @@ void System::rebuild_pattern() {
     map.group_dof_offset.assign(1, 0);
     for (int g = 0; g < cl.size(); ++g) {
       const int* nodes = cl.group(g);
-      for (int a = 0; a < cl.group_size(g); ++a) {
+      const int size = cl.group_size(g);
+      for (int a = 0; a < size; ++a) {
         const int node = nodes[a];
-        if (node < 0 || node >= model_.num_nodes())
+        if (node < 0 || node >= num_nodes)
           throw Error("a contribution couples node " + std::to_string(node) + ", which is outside the model");
         const int f = model_.node_first_dof(node);
         for (int k = 0; k < model_.node_dofs(node); ++k) map.dof.push_back(f + k);
+        coupled[node].insert(coupled[node].end(), nodes, nodes + size);
       }
-      const int m = int(map.dof.size()) - map.group_dof_offset.back();
       map.group_dof_offset.push_back(int(map.dof.size()));
-      const int* dof = map.dof.data() + map.group_dof_offset[g];
-      for (int i = 0; i < m; ++i) {
-        const int I = model_.equation(dof[i]);
-        if (I < 0) continue;
-        for (int j = 0; j < m; ++j) {
-          const int J = model_.equation(dof[j]);
-          if (J >= I) cols[J].push_back(I);
+    }
+  }
+  // Column J (a DOF of node b) holds every equation I <= J of the nodes coupled with b.
+  std::vector<std::vector<int>> cols(n);
+  for (int e = 0; e < n; ++e) cols[e].push_back(e);  // every equation keeps its diagonal
+  for (int b = 0; b < num_nodes; ++b) {
+    auto& nb = coupled[b];
+    std::sort(nb.begin(), nb.end());
+    nb.erase(std::unique(nb.begin(), nb.end()), nb.end());
+    const int fb = model_.node_first_dof(b);
+    for (int kb = 0; kb < model_.node_dofs(b); ++kb) {
+      const int J = model_.equation(fb + kb);
+      if (J < 0) continue;
+      for (int a : nb) {
+        const int fa = model_.node_first_dof(a);
+        for (int ka = 0; ka < model_.node_dofs(a); ++ka) {
+          const int I = model_.equation(fa + ka);
+          if (I >= 0 && I <= J) cols[J].push_back(I);
         }
       }
     }
+    std::vector<int>().swap(nb);
   }
   K_ = SparseMatrix{};
   K_.n = n;
@@ -133,21 +149,33 @@ void System::rebuild_pattern() {
     map.group_entry_offset.assign(1, 0);
     map.local.clear();
     map.pos.clear();
+    long upper = 0;  // entries of the groups' upper triangles, about what is stored
+    for (int g = 0; g < groups; ++g) {
+      const long m = map.group_dof_offset[g + 1] - map.group_dof_offset[g];
+      upper += m * (m + 1) / 2;
+    }
+    map.local.reserve(upper);
+    map.pos.reserve(upper);
+    std::vector<std::pair<int, int>> rows;  // (equation, local index) of a group, by equation
     for (int g = 0; g < groups; ++g) {
       const int d0 = map.group_dof_offset[g];
       const int m = map.group_dof_offset[g + 1] - d0;
-      for (int i = 0; i < m; ++i) {
-        const int I = model_.equation(map.dof[d0 + i]);
-        if (I < 0) continue;
-        for (int j = 0; j < m; ++j) {
-          const int J = model_.equation(map.dof[d0 + j]);
-          if (J < 0) continue;
-          // Upper triangle only: the mirrored local entry (I > J) is the same number. A node
-          // listed twice in a group maps several local entries onto one slot, all added.
-          if (I <= J) {
-            map.local.push_back(i * m + j);
-            map.pos.push_back(K_.find(I, J));
-          }
+      rows.clear();
+      for (int i = 0; i < m; ++i)
+        if (const int I = model_.equation(map.dof[d0 + i]); I >= 0) rows.push_back({I, i});
+      std::sort(rows.begin(), rows.end());
+      for (int j = 0; j < m; ++j) {
+        const int J = model_.equation(map.dof[d0 + j]);
+        if (J < 0) continue;
+        // Upper triangle only: the mirrored local entry (I > J) is the same number. The
+        // group's rows are found by one walk down the sorted column. A node listed twice in a
+        // group maps several local entries onto one slot, all added.
+        int p = K_.col_ptr[J];
+        for (const auto& [I, i] : rows) {
+          if (I > J) break;
+          while (K_.row[p] < I) ++p;
+          map.local.push_back(i * m + j);
+          map.pos.push_back(p);
         }
       }
       map.group_entry_offset.push_back(long(map.pos.size()));
