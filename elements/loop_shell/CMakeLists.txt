@@ -31,7 +31,8 @@ endfunction()
 loop_shell_tangent_variant(generic)
 if(TENDRIL_HAVE_X86_64_V3 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   loop_shell_tangent_variant(x86_64_v3 -march=x86-64-v3)
-  target_compile_definitions(loop_shell_math PRIVATE TENDRIL_TANGENT_X86_64_V3)
+  # PUBLIC: the tests check both variants.
+  target_compile_definitions(loop_shell_math PUBLIC TENDRIL_TANGENT_X86_64_V3)
 endif()
 
 tendril_add_plugin(loop_shell

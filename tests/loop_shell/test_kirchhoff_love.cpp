@@ -2,10 +2,12 @@
 // energy against closed forms (pure stretch, pure bending).
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include <gtest/gtest.h>
 
 #include "kirchhoff_love.hpp"
+#include "tangent_kernel.hpp"
 
 using namespace tendril::loop_shell;
 
@@ -93,4 +95,65 @@ TEST(KirchhoffLove, ClosedFormStretchAndBending) {
   add_kirchhoff_love(c, ref, h, false, false, b);
   EXPECT_NEAR(b.membrane, 0.0, 1e-16);
   EXPECT_NEAR(b.bending, 0.5 * K * h * h / 12 * kappa * kappa, 1e-14);
+}
+
+// The element's tangent contraction (tangent_kernel.hpp) against its definition,
+// K = sum_q (T_q (x) I3)^T H_q (T_q (x) I3) with the full 18 x 18 point Hessian, for a regular
+// 12-node patch and a 13-node one (size known only at run time), in every kernel variant
+// this CPU can run.
+namespace tendril::loop_shell {
+namespace tangent_generic { void contract_tangent(const TangentPoints& p, double* K); }
+#ifdef TENDRIL_TANGENT_X86_64_V3
+namespace tangent_x86_64_v3 { void contract_tangent(const TangentPoints& p, double* K); }
+#endif
+}  // namespace tendril::loop_shell
+
+TEST(TangentKernel, MatchesTheFullContractionInEveryVariant) {
+  using Kernel = void (*)(const TangentPoints&, double*);
+  std::vector<std::pair<const char*, Kernel>> kernels{{"generic", tangent_generic::contract_tangent}};
+#ifdef TENDRIL_TANGENT_X86_64_V3
+  __builtin_cpu_init();
+  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"))
+    kernels.push_back({"x86-64-v3", tangent_x86_64_v3::contract_tangent});
+#endif
+  std::mt19937 rng(5);
+  std::normal_distribution<double> G(0.0, 1.0);
+  for (int n : {12, 13}) {
+    const int m = 3 * n, nq = 3;
+    std::vector<std::vector<double>> tables(nq, std::vector<double>(6 * n));
+    TangentPoints tp;
+    tp.n = n;
+    tp.points = nq;
+    Eigen::MatrixXd K_ref = Eigen::MatrixXd::Zero(m, m);
+    for (int q = 0; q < nq; ++q) {
+      for (double& v : tables[q]) v = G(rng);
+      Vec18 Z;
+      for (int i = 0; i < 18; ++i) Z(i) = G(rng);
+      Z.segment<3>(3) += Eigen::Vector3d(2, 0, 0);
+      Z.segment<3>(6) += Eigen::Vector3d(0, 2, 0);
+      Vec18 z = Z;
+      for (int i = 0; i < 18; ++i) z(i) += 0.2 * G(rng);
+      const ReferencePoint ref = reference_of(from_vector(Z), 5.0, 0.3, 0.8);
+      PointRows pr;
+      add_kirchhoff_love(from_vector(z), ref, 0.3, true, true, pr);
+      add_pressure(from_vector(z), 0.7, ref.weight, true, true, pr.gradient, pr.rows);
+      Mat18 H = Mat18::Zero();
+      add_full_hessian(pr, H);
+      Eigen::MatrixXd B = Eigen::MatrixXd::Zero(18, m);  // T (x) I3
+      for (int k = 0; k < 6; ++k)
+        for (int a = 0; a < n; ++a)
+          for (int i = 0; i < 3; ++i) B(3 * k + i, 3 * a + i) = tables[q][k * n + a];
+      K_ref += B.transpose() * H * B;
+      tp.T[q] = tables[q].data();
+      Eigen::Map<HessianRows>(tp.rows[q]) = pr.rows;
+      Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(tp.normal_block[q]) = pr.normal_block;
+      Eigen::Map<Vec3>(tp.normal[q]) = pr.normal;
+    }
+    for (const auto& [name, kernel] : kernels) {
+      std::vector<double> K(std::size_t(m) * m);
+      kernel(tp, K.data());
+      const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> Km(K.data(), m, m);
+      EXPECT_LT((Km - K_ref).norm(), 1e-12 * K_ref.norm()) << name << ", n = " << n;
+    }
+  }
 }
