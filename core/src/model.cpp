@@ -49,6 +49,19 @@ void Model::add_constraint(Constraint c) {
 
 void Model::add_load(PointLoad l) { loads_.push_back(std::move(l)); }
 
+void Model::add_tie(Tie t) { ties_.push_back(std::move(t)); }
+
+std::string Model::dof_name(int dof) const {
+  static const char* names[6] = {"ux", "uy", "uz", "rx", "ry", "rz"};
+  if (dof < 0 || dof >= num_dofs_) return "DOF " + std::to_string(dof);
+  const int node = dof_node_[dof];
+  std::string s = "node " + std::to_string(node);
+  for (const auto& b : bodies_)
+    if (node >= b.first_node && node < b.first_node + b.num_nodes)
+      s = "body '" + b.name + "' node " + std::to_string(node - b.first_node);
+  return s + " " + names[dof - node_first_dof_[node]];
+}
+
 void Model::finalize() {
   const int n = num_nodes();
   node_first_dof_.assign(n, 0);
@@ -71,6 +84,7 @@ void Model::finalize() {
     if (c.dof < 0 || c.dof >= num_dofs_) throw Error("constraint on DOF " + std::to_string(c.dof) + " outside the model");
     equation_[c.dof] = -1;
   }
+  resolve_ties();  // marks slave DOFs with -1 too
   for (const auto& l : loads_)
     if (l.dof < 0 || l.dof >= num_dofs_) throw Error("load on DOF " + std::to_string(l.dof) + " outside the model");
   equation_dof_.clear();

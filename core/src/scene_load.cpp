@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "scene_ties.hpp"
 #include "tendril/scene.hpp"
 #include "yaml_params.hpp"
 
@@ -15,11 +16,12 @@ namespace fs = std::filesystem;
 namespace tendril {
 
 using detail::at;
+using detail::check_keys;
 using detail::Problems;
 
 namespace {
 
-const std::set<std::string> kTopKeys = {"scene", "bodies", "interactions", "integrator", "observers", "output"};
+const std::set<std::string> kTopKeys = {"scene", "bodies", "interactions", "integrator", "observers", "output", "ties"};
 const std::set<std::string> kBodyKeys = {"name", "element", "mesh", "boundary", "loads"};
 const char* kDofNames[6] = {"ux", "uy", "uz", "rx", "ry", "rz"};
 
@@ -159,25 +161,6 @@ std::vector<int> select_nodes(const YAML::Node& e, const Model& model, int body,
   return nodes;
 }
 
-void check_keys(const YAML::Node& n, const std::set<std::string>& allowed, const std::string& file, const std::string& key,
-                const std::string& what, Problems& problems) {
-  if (!n.IsMap()) {
-    problems.add(at(file, n, key), "expected a map for " + what);
-    return;
-  }
-  for (auto it = n.begin(); it != n.end(); ++it) {
-    const std::string k = it->first.as<std::string>();
-    if (!allowed.count(k)) {
-      std::string known;
-      for (const auto& a : allowed) known += (known.empty() ? "" : ", ") + a;
-      std::string msg = "unknown key '" + k + "' for " + what;
-      const std::string close = detail::closest(k, std::vector<std::string>(allowed.begin(), allowed.end()));
-      if (!close.empty()) msg += " (did you mean '" + close + "'?)";
-      problems.add(at(file, it->first, key.empty() ? k : key + "." + k), msg + "; known keys: " + known);
-    }
-  }
-}
-
 std::string str_of(const YAML::Node& n) { return n && n.IsScalar() ? n.as<std::string>() : std::string(); }
 
 class SceneBuilder {
@@ -282,6 +265,7 @@ class SceneBuilder {
                                                     "observer type '" + t->name + "'", problems_);
         }
     }
+    if (const YAML::Node ties = root_["ties"]) detail::validate_ties(ties, bodies, file_, problems_);
     if (const YAML::Node out = root_["output"]; out && !out.IsScalar())
       problems_.add(at(file_, out, "output"), "expected a folder name");
   }
@@ -478,6 +462,7 @@ class SceneBuilder {
         }
       }
     }
+    if (const YAML::Node ties = root_["ties"]) detail::add_ties(ties, file_, model);
     model.finalize();
   }
 

@@ -20,11 +20,24 @@ struct ContributionMap {
   std::vector<int> dof;               // global DOF per local entry
   std::vector<long> group_pos_offset; // per group, start in `pos`
   std::vector<int> pos;               // CSC position per local (i, j), or -1 (constrained / lower)
+  // Groups that touch a tie's slave (empty without ties): their local entry k = i m + j goes
+  // to several slots with weights (T^T K T). They are summed into a buffer of the slots
+  // `tied_slot` under a lock and added to the matrix after the contribution's evaluate: a
+  // slave and its masters may belong to groups another thread adds at the same time.
+  std::vector<int> group_tied;        // per group: -1 (plain, uses `pos`) or index into tied_begin
+  std::vector<long> tied_begin;       // per tied group, start in tied_k / tied_c / tied_w
+  std::vector<int> tied_k;            // local entry
+  std::vector<int> tied_c;            // index into tied_slot
+  std::vector<double> tied_w;         // product of the two weights
+  std::vector<int> tied_slot;         // CSC positions the tied groups touch
 };
 
 struct System::Assembly {
   std::vector<ContributionMap> maps;
   std::vector<std::uint64_t> versions;
+  // Per resolved tie: its free masters as (equation, weight), CSR (empty without ties).
+  std::vector<int> tie_begin, tie_eq;
+  std::vector<double> tie_w;
 };
 
 namespace {
@@ -34,7 +47,9 @@ class ScatterSink final : public LocalSink {
   ScatterSink(const ContributionMap& map, double* g_all, double* K, double* energy, EvalRequest req)
       : map_(map), g_(g_all), K_(K), energy_(energy) {
     request_ = req;
+    if (K_ && !map_.tied_slot.empty()) tied_value_.assign(map_.tied_slot.size(), 0.0);
   }
+  // Forces go to DOFs (slaves included; System moves those to the masters afterwards).
   void add(int group, const double* f, const double* K) override {
     const int d0 = map_.group_dof_offset[group];
     const int m = map_.group_dof_offset[group + 1] - d0;
@@ -43,14 +58,25 @@ class ScatterSink final : public LocalSink {
       for (int i = 0; i < m; ++i) g_[dof[i]] += f[i];
     }
     if (K && K_) {
-      const int* pos = map_.pos.data() + map_.group_pos_offset[group];
-      for (int k = 0; k < m * m; ++k)
-        if (pos[k] >= 0) K_[pos[k]] += K[k];
+      const int tied = map_.group_tied.empty() ? -1 : map_.group_tied[group];
+      if (tied < 0) {
+        const int* pos = map_.pos.data() + map_.group_pos_offset[group];
+        for (int k = 0; k < m * m; ++k)
+          if (pos[k] >= 0) K_[pos[k]] += K[k];
+      } else {
+        std::lock_guard<std::mutex> lock(tied_mutex_);
+        for (long e = map_.tied_begin[tied]; e < map_.tied_begin[tied + 1]; ++e)
+          tied_value_[map_.tied_c[e]] += map_.tied_w[e] * K[map_.tied_k[e]];
+      }
     }
   }
   void add_energy(int part, double value) override {
     std::lock_guard<std::mutex> lock(mutex_);
     energy_[part] += value;
+  }
+  // After the contribution's evaluate (or mass) returned: the tied groups' matrix entries.
+  void flush() {
+    for (std::size_t c = 0; c < tied_value_.size(); ++c) K_[map_.tied_slot[c]] += tied_value_[c];
   }
 
  private:
@@ -58,12 +84,25 @@ class ScatterSink final : public LocalSink {
   double* g_;
   double* K_;
   double* energy_;
-  std::mutex mutex_;
+  std::mutex mutex_, tied_mutex_;
+  std::vector<double> tied_value_;
 };
 
 }  // namespace
 
 System::System(Model& model, Timers& timers) : model_(model), timers_(timers), assembly_(std::make_unique<Assembly>()) {
+  if (!model_.resolved_ties().empty()) {
+    auto& a = *assembly_;
+    a.tie_begin.assign(1, 0);
+    for (const auto& t : model_.resolved_ties()) {
+      for (const auto& [d, w] : t.masters)
+        if (model_.equation(d) >= 0) {
+          a.tie_eq.push_back(model_.equation(d));
+          a.tie_w.push_back(w);
+        }
+      a.tie_begin.push_back(int(a.tie_eq.size()));
+    }
+  }
   g_.assign(model_.num_equations(), 0.0);
   f_ext_.assign(model_.num_equations(), 0.0);
   g_all_.assign(model_.num_dofs(), 0.0);
@@ -72,13 +111,33 @@ System::System(Model& model, Timers& timers) : model_(model), timers_(timers), a
 
 System::~System() = default;
 
+// The equations a DOF's value enters, with weights: itself (free), none (constrained), or a
+// tie's free masters (slave). This is the column of T for that DOF.
+void System::equation_terms(int dof, std::vector<std::pair<int, double>>& out) const {
+  out.clear();
+  const int e = model_.equation(dof);
+  if (e >= 0) {
+    out.emplace_back(e, 1.0);
+    return;
+  }
+  const int t = model_.slave_tie(dof);
+  if (t < 0) return;
+  for (int k = assembly_->tie_begin[t]; k < assembly_->tie_begin[t + 1]; ++k) out.emplace_back(assembly_->tie_eq[k], assembly_->tie_w[k]);
+}
+
 void System::rebuild_pattern() {
   const auto contribs = model_.contributions();
   const int n = model_.num_equations();
+  const bool ties = !model_.resolved_ties().empty();
   auto& maps = assembly_->maps;
   maps.assign(contribs.size(), {});
   std::vector<std::vector<int>> cols(n);
   for (int e = 0; e < n; ++e) cols[e].push_back(e);  // every equation keeps its diagonal
+  std::vector<std::vector<std::pair<int, double>>> terms;  // per local DOF of a tied group
+  auto group_terms = [&](const int* dof, int m) {
+    terms.resize(m);
+    for (int i = 0; i < m; ++i) equation_terms(dof[i], terms[i]);
+  };
   // Local DOF lists of every group.
   for (std::size_t c = 0; c < contribs.size(); ++c) {
     const CouplingList& cl = contribs[c]->couplings();
@@ -86,6 +145,7 @@ void System::rebuild_pattern() {
     map.version = contribs[c]->topology_version();
     map.group_dof_offset.assign(1, 0);
     map.group_pos_offset.assign(1, 0);
+    if (ties) map.group_tied.assign(cl.size(), -1);
     for (int g = 0; g < cl.size(); ++g) {
       const int* nodes = cl.group(g);
       for (int a = 0; a < cl.group_size(g); ++a) {
@@ -99,6 +159,18 @@ void System::rebuild_pattern() {
       map.group_dof_offset.push_back(int(map.dof.size()));
       map.group_pos_offset.push_back(map.group_pos_offset.back() + long(m) * m);
       const int* dof = map.dof.data() + map.group_dof_offset[g];
+      bool tied = false;
+      for (int i = 0; ties && i < m && !tied; ++i) tied = model_.slave_tie(dof[i]) >= 0;
+      if (tied) {
+        map.group_tied[g] = 0;  // numbered below, once the pattern exists
+        group_terms(dof, m);
+        for (int i = 0; i < m; ++i)
+          for (int j = 0; j < m; ++j)
+            for (const auto& [I, wi] : terms[i])
+              for (const auto& [J, wj] : terms[j])
+                if (J >= I) cols[J].push_back(I);
+        continue;
+      }
       for (int i = 0; i < m; ++i) {
         const int I = model_.equation(dof[i]);
         if (I < 0) continue;
@@ -128,9 +200,34 @@ void System::rebuild_pattern() {
     auto& map = maps[c];
     const int groups = int(map.group_dof_offset.size()) - 1;
     map.pos.assign(map.group_pos_offset.back(), -1);
+    std::vector<int> compact;  // CSC position -> index into tied_slot (tied contributions only)
     for (int g = 0; g < groups; ++g) {
       const int d0 = map.group_dof_offset[g];
       const int m = map.group_dof_offset[g + 1] - d0;
+      if (!map.group_tied.empty() && map.group_tied[g] >= 0) {
+        // T^T K T: local (i, j) adds w_i w_j K_ij to every (I, J) of the two DOFs' equation
+        // terms; only I <= J is kept, the rest is the same number mirrored.
+        if (compact.empty()) compact.assign(K_.value.size(), -1);
+        if (map.tied_begin.empty()) map.tied_begin.push_back(0);
+        map.group_tied[g] = int(map.tied_begin.size()) - 1;
+        group_terms(map.dof.data() + d0, m);
+        for (int i = 0; i < m; ++i)
+          for (int j = 0; j < m; ++j)
+            for (const auto& [I, wi] : terms[i])
+              for (const auto& [J, wj] : terms[j]) {
+                if (I > J) continue;
+                const int p = K_.find(I, J);
+                if (compact[p] < 0) {
+                  compact[p] = int(map.tied_slot.size());
+                  map.tied_slot.push_back(p);
+                }
+                map.tied_k.push_back(i * m + j);
+                map.tied_c.push_back(compact[p]);
+                map.tied_w.push_back(wi * wj);
+              }
+        map.tied_begin.push_back(long(map.tied_k.size()));
+        continue;
+      }
       int* pos = map.pos.data() + map.group_pos_offset[g];
       for (int i = 0; i < m; ++i) {
         const int I = model_.equation(map.dof[d0 + i]);
@@ -179,8 +276,14 @@ void System::evaluate(bool with_tangent) {
     req.tangent = with_tangent;
     ScatterSink sink(assembly_->maps[c], g_all_.data(), with_tangent ? K_.value.data() : nullptr, e.data(), req);
     contribs[c]->evaluate(view, sink);
+    sink.flush();
     const std::string& owner = c < bodies.size() ? bodies[c].name : inters[c - bodies.size()].name;
     for (std::size_t p = 0; p < parts.size(); ++p) energy_parts_.emplace_back(owner + "." + parts[p], e[p]);
+  }
+  // Slaves' forces go to their masters (T^T g), fixed masters included: those are reactions.
+  for (const auto& t : model_.resolved_ties()) {
+    for (const auto& [d, w] : t.masters) g_all_[d] += w * g_all_[t.slave];
+    g_all_[t.slave] = 0.0;
   }
   for (int e = 0; e < model_.num_equations(); ++e) g_[e] = g_all_[model_.equation_dof(e)];
   for (double v : g_)
@@ -217,6 +320,7 @@ const SparseMatrix& System::mass() {
     double dummy = 0;
     ScatterSink sink(assembly_->maps[b], nullptr, M_.value.data(), &dummy, req);
     el.mass(view, sink);
+    sink.flush();
   }
   return M_;
 }
@@ -250,18 +354,38 @@ void System::set_time(double t) {
     std::copy(qn.begin(), qn.end(), q);
   }
   st.t = t;
+  update_slaves();  // after the prescribed masters moved
   std::fill(f_ext_.begin(), f_ext_.end(), 0.0);
+  std::vector<std::pair<int, double>> terms;
   for (const auto& l : model_.loads()) {
-    const int e = model_.equation(l.dof);
-    if (e >= 0) f_ext_[e] += l.magnitude * (l.scale ? l.scale->value(t) : 1.0);
+    equation_terms(l.dof, terms);  // a load on a slave goes to its masters
+    for (const auto& [e, w] : terms) f_ext_[e] += w * l.magnitude * (l.scale ? l.scale->value(t) : 1.0);
+  }
+}
+
+void System::update_slaves() {
+  // u_slave = sum w u_master + offsets(t), from the masters' current positions (no drift).
+  auto& st = model_.state();
+  const auto& X = model_.reference_positions();
+  auto u = [&](int dof) {
+    const int node = model_.dof_node(dof), k = dof - model_.node_first_dof(node);
+    return st.x[3 * node + k] - X[3 * node + k];
+  };
+  for (const auto& t : model_.resolved_ties()) {
+    double v = 0.0;
+    for (const auto& [d, w] : t.masters) v += w * u(d);
+    for (const auto& [c, f] : t.offsets) v += c * f->value(st.t);
+    const int node = model_.dof_node(t.slave), k = t.slave - model_.node_first_dof(node);
+    st.x[3 * node + k] = X[3 * node + k] + v;
   }
 }
 
 std::vector<double> System::external_force_rate() const {
   std::vector<double> r(model_.num_equations(), 0.0);
+  std::vector<std::pair<int, double>> terms;
   for (const auto& l : model_.loads()) {
-    const int e = model_.equation(l.dof);
-    if (e >= 0) r[e] += l.magnitude * (l.scale ? l.scale->derivative(time()) : 0.0);
+    equation_terms(l.dof, terms);
+    for (const auto& [e, w] : terms) r[e] += w * l.magnitude * (l.scale ? l.scale->derivative(time()) : 0.0);
   }
   return r;
 }
@@ -295,6 +419,7 @@ void System::apply_increment(const std::vector<double>& dq, double s) {
       }
     }
   }
+  update_slaves();
 }
 
 State System::save() const {

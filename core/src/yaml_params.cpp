@@ -109,6 +109,25 @@ std::string closest(const std::string& key, const std::vector<std::string>& cand
   return best;
 }
 
+void check_keys(const YAML::Node& n, const std::set<std::string>& allowed, const std::string& file, const std::string& key,
+                const std::string& what, Problems& problems) {
+  if (!n.IsMap()) {
+    problems.add(at(file, n, key), "expected a map for " + what);
+    return;
+  }
+  for (auto it = n.begin(); it != n.end(); ++it) {
+    const std::string k = it->first.as<std::string>();
+    if (!allowed.count(k)) {
+      std::string known;
+      for (const auto& a : allowed) known += (known.empty() ? "" : ", ") + a;
+      std::string msg = "unknown key '" + k + "' for " + what;
+      const std::string close = closest(k, std::vector<std::string>(allowed.begin(), allowed.end()));
+      if (!close.empty()) msg += " (did you mean '" + close + "'?)";
+      problems.add(at(file, it->first, key.empty() ? k : key + "." + k), msg + "; known keys: " + known);
+    }
+  }
+}
+
 namespace {
 
 // Closest known key by edit distance, for "did you mean".

@@ -37,6 +37,11 @@ Params read_params(const YAML::Node& node, const Schema& schema, const std::set<
 std::size_t edit_distance(const std::string& a, const std::string& b);
 std::string closest(const std::string& key, const std::vector<std::string>& candidates);
 
+// Reports every key of map `n` not in `allowed` (with a "did you mean"); `what` names the map
+// in messages ("a boundary condition").
+void check_keys(const YAML::Node& n, const std::set<std::string>& allowed, const std::string& file, const std::string& key,
+                const std::string& what, Problems& problems);
+
 // A time function from a number or a {type: ...} map.
 TimeFunctionPtr read_time_function(const YAML::Node& node, const std::string& file, const std::string& key, Problems& problems);
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "tendril/element.hpp"
+#include "tendril/error.hpp"
 #include "tendril/interaction.hpp"
 #include "tendril/state.hpp"
 #include "tendril/time_function.hpp"
@@ -39,6 +40,31 @@ struct PointLoad {
   TimeFunctionPtr scale;   // null: constant 1
 };
 
+// A linear multi-point constraint ("tie") on translational DOFs, u = x - X:
+//   u[slave] = sum_k weight_k u[master_k] + offset(t).
+// The slave is eliminated (master-slave elimination): it gets no equation, its internal
+// force, loads and mass go to the masters' equations with the same weights (T^T), and its
+// position follows the masters. Masters may be free, fixed, prescribed, or slaves of other
+// ties (chains are substituted in finalize(); cycles are refused).
+struct TieTerm {
+  int node = -1;       // global node index
+  int component = 0;   // 0, 1, 2 = ux, uy, uz (rotations cannot be tied)
+  double weight = 1.0;
+};
+struct Tie {
+  TieTerm slave;  // its weight is ignored
+  std::vector<TieTerm> masters;
+  TimeFunctionPtr offset;  // null: none
+  SourceLocation where;    // where the tie came from, for messages (empty: built in code)
+};
+// A tie after finalize(), in DOF indices, with chains substituted: no master is a slave,
+// each master DOF appears once (weights summed) and offsets are collected with their factors.
+struct ResolvedTie {
+  int slave = -1;
+  std::vector<std::pair<int, double>> masters;               // (DOF, weight)
+  std::vector<std::pair<double, TimeFunctionPtr>> offsets;   // (factor, offset(t))
+};
+
 // Everything that evolves in time; copied whole to reject a step or write a checkpoint.
 struct State {
   double t = 0.0;
@@ -65,6 +91,7 @@ class Model {
   int add_interaction(Interaction interaction);
   void add_constraint(Constraint c);
   void add_load(PointLoad l);
+  void add_tie(Tie t);
   // Numbers DOFs and equations, sets reference orientations; call after all bodies exist.
   void finalize();
 
@@ -75,7 +102,7 @@ class Model {
   int node_dofs(int n) const { return node_dofs_[n]; }
   int node_first_dof(int n) const { return node_first_dof_[n]; }
   int dof_node(int dof) const { return dof_node_[dof]; }
-  // Equation of a DOF, or -1 if the DOF is constrained.
+  // Equation of a DOF, or -1 if the DOF has none: constrained, or the slave of a tie.
   int equation(int dof) const { return equation_[dof]; }
   int equation_dof(int eq) const { return equation_dof_[eq]; }
 
@@ -85,6 +112,12 @@ class Model {
   const std::vector<Interaction>& interactions() const { return interactions_; }
   const std::vector<Constraint>& constraints() const { return constraints_; }
   const std::vector<PointLoad>& loads() const { return loads_; }
+  const std::vector<Tie>& ties() const { return ties_; }  // as added
+  // After finalize(): one per slave DOF, and the tie a DOF is the slave of (-1: none).
+  const std::vector<ResolvedTie>& resolved_ties() const { return resolved_ties_; }
+  int slave_tie(int dof) const { return slave_tie_.empty() ? -1 : slave_tie_[dof]; }
+  // "body 'plate' node 12 uz", for messages.
+  std::string dof_name(int dof) const;
   int find_body(const std::string& name) const;  // -1 if absent
   // All contributions in evaluation order: bodies' elements, then interactions.
   std::vector<Contribution*> contributions() const;
@@ -99,10 +132,15 @@ class Model {
   int nearest_node(const double p[3], int body = -1) const;
 
  private:
+  void resolve_ties();  // model_ties.cpp
+
   std::vector<Body> bodies_;
   std::vector<Interaction> interactions_;
   std::vector<Constraint> constraints_;
   std::vector<PointLoad> loads_;
+  std::vector<Tie> ties_;
+  std::vector<ResolvedTie> resolved_ties_;
+  std::vector<int> slave_tie_;  // per DOF, empty when the model has no ties
   std::vector<double> X_, Q_;
   std::vector<int> node_dofs_, node_first_dof_, dof_node_, equation_, equation_dof_;
   int num_dofs_ = 0, num_equations_ = 0;

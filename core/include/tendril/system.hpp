@@ -41,6 +41,7 @@ class System {
   std::vector<double> external_force_rate() const;                     // d f_ext / dt at time()
   std::vector<double> residual() const;                                // f_ext - g
   // Full internal force over all DOFs (reactions at constrained DOFs are -g there + loads).
+  // A tie's slave entry is moved to its masters with the tie's weights (and is zero).
   const std::vector<double>& internal_force_all_dofs() const { return g_all_; }
   // Tangent dg/dq over free equations (upper triangle), valid after evaluate(true);
   // evaluate(false) leaves it as it was.
@@ -52,7 +53,7 @@ class System {
   // A matrix with the tangent's pattern (for integrators forming K + c M).
   SparseMatrix& scratch_matrix() { return work_; }
 
-  // q <- q (+) dq over free equations.
+  // q <- q (+) dq over free equations; tie slaves follow their masters.
   void apply_increment(const std::vector<double>& dq, double scale = 1.0);
 
   // Step control: whole-state copies (positions, orientations, velocities, histories).
@@ -73,6 +74,8 @@ class System {
   struct Assembly;
   void rebuild_pattern();
   void apply_prescribed();
+  void update_slaves();  // tie slaves' positions from their masters
+  void equation_terms(int dof, std::vector<std::pair<int, double>>& out) const;
 
   Model& model_;
   Timers& timers_;
