@@ -101,7 +101,19 @@ Schema lattice_schema(bool cylinder) {
       .defaults(std::int64_t{0})
       .at_least(0)
       .at_most(2);
+  s.add("mirror_period", ParamType::IntegerList, "-",
+        "cells between mirror lines of the lattice [along the first, second direction]: the diagonals are mirrored "
+        "across every such line (counted from the corner), so symmetry planes and clamps by mirror ties see a "
+        "mirror-symmetric mesh; 0 = uniform diagonals")
+      .defaults(std::vector<std::int64_t>{0, 0})
+      .size(2);
   return s;
+}
+
+std::array<int, 2> mirror_period(const Params& p) {
+  const auto& m = p.integers("mirror_period");
+  if (m[0] < 0 || m[1] < 0) throw InputError(p.where("mirror_period"), "mirror periods must be >= 0 (0: uniform diagonals)");
+  return {int(m[0]), int(m[1])};
 }
 
 Mesh make_rectangle(const Params& p, const std::string&) {
@@ -110,14 +122,15 @@ Mesh make_rectangle(const Params& p, const std::string&) {
   const auto& o = p.reals("origin");
   if (!(L[0] > 0 && L[1] > 0)) throw InputError(p.where("size"), "side lengths must be positive");
   if (n[0] < 1 || n[1] < 1) throw InputError(p.where("elements"), "needs at least one cell each way");
-  return rectangle(L[0], L[1], int(n[0]), int(n[1]), int(p.integer("ghost_layers")), {o[0], o[1], o[2]});
+  return rectangle(L[0], L[1], int(n[0]), int(n[1]), int(p.integer("ghost_layers")), {o[0], o[1], o[2]},
+                   mirror_period(p));
 }
 
 Mesh make_cylinder_patch(const Params& p, const std::string&) {
   const auto& n = p.integers("elements");
   if (n[0] < 1 || n[1] < 1) throw InputError(p.where("elements"), "needs at least one cell each way");
   return cylinder_patch(p.real("radius"), p.real("length"), p.real("opening") * M_PI / 180.0, int(n[0]),
-                        int(n[1]), int(p.integer("ghost_layers")));
+                        int(n[1]), int(p.integer("ghost_layers")), mirror_period(p));
 }
 
 Schema obj_schema() {

@@ -15,6 +15,12 @@ Mesh icosphere(double radius, int level, const std::array<double, 3>& center = {
 
 // Structured three-direction lattices (every interior vertex has valence 6) on a parameter
 // rectangle [0, nx] x [0, ny] of cells, each cell split by the diagonal (i+1, j)-(i, j+1).
+// Such a lattice is not mirror symmetric about the lines i = const or j = const (a mirror
+// turns that diagonal into (i, j)-(i+1, j+1)). `mirror_period` = [mi, mj] > 0 mirrors the
+// diagonal pattern across every mi-th line i = k mi and every mj-th line j = k mj (cells in
+// an odd block of one direction, xor the other, take the other diagonal), so those lines are
+// mirror lines of the triangulation, ghost rows included — what symmetry planes and clamps
+// through mirror ties need. Vertices where two mirror lines cross get valence 4 or 8.
 // `ghost_layers` extra rows of nodes and triangles continue the surface beyond each edge:
 // the triangles that touch them only supply control points (Cirak & Ortiz 2001 ghost
 // vertices), so the energy lives exactly on the nominal surface. Clamped edges fix the edge
@@ -22,13 +28,13 @@ Mesh icosphere(double radius, int level, const std::array<double, 3>& center = {
 // Nodes are numbered in lattice order (i outer, j inner), skipping the ghost corner nodes
 // that no element needs.
 Mesh rectangle(double lx, double ly, int nx, int ny, int ghost_layers,
-               const std::array<double, 3>& origin = {0, 0, 0});
+               const std::array<double, 3>& origin = {0, 0, 0}, const std::array<int, 2>& mirror_period = {0, 0});
 // Part of a cylinder of radius R around the x axis: x in [0, length], angle theta in
 // [-opening/2, opening/2] from the +z axis, position (x, R sin(theta), R cos(theta));
 // normals point away from the axis. An opening of exactly 360 degrees closes the cylinder
 // (the seam is joined; only the two ends are open).
 Mesh cylinder_patch(double radius, double length, double opening_radians, int nx, int ntheta,
-                    int ghost_layers);
+                    int ghost_layers, const std::array<int, 2>& mirror_period = {0, 0});
 
 // Triangle mesh from a Wavefront OBJ file: `v x y z` and `f a b c` lines (1-based indices,
 // negative = relative; `a/b/c` forms keep the vertex index; polygons are fanned). Throws
