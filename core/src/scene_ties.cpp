@@ -195,7 +195,7 @@ class TieBuilder {
  public:
   TieBuilder(const std::string& file, Model& model) : file_(file), model_(model), first_dof_(body_first_dofs(model)) {
     constrained_.assign(first_dof_.back(), 0);
-    for (const auto& c : model.constraints()) constrained_[c.dof] = 1;
+    for (const auto& c : model.constraints()) constrained_[c.dof] = c.value ? 2 : 1;
     mirror_tied_.assign(3 * std::size_t(model.num_nodes()), 0);
   }
 
@@ -251,7 +251,7 @@ class TieBuilder {
       if (std::abs(d) <= tol) {
         // On the plane a node is its own image: its odd components vanish.
         for (int k = 0; k < 3; ++k)
-          if (sign[k] < 0) hold(i, k);
+          if (sign[k] < 0) plane_holds_.emplace_back(i, k);
         continue;
       }
       if (below ? d > 0 : d < 0) continue;
@@ -263,18 +263,28 @@ class TieBuilder {
                          "node " + std::to_string(i - n0) + " of body '" + b.name + "' at " + point_text(X.data() + 3 * i) +
                              " has no mirror image: no node of the body lies within " + num_text(tol) + " of " + point_text(p) +
                              " (every node on the '" + text(e["side"]) + "' side needs one)");
+      ++tied;
       for (int k = 0; k < 3; ++k) {
         // A node beyond two planes (a corner) is tied by the first; axis-aligned mirrors
         // commute, so the second would say the same.
         char& done = mirror_tied_[3 * std::size_t(i) + k];
         if (done) continue;
+        // A DOF a boundary condition holds stays held when its image is held too (the tie
+        // would say the same: a ghost node on a held edge line); anything else contradicts.
+        if (const char c = constrained_[dof_of(i, k)]) {
+          if (c == 1 && constrained_[dof_of(j, k)] == 1) continue;
+          throw InputError(at(file_, m, key + ".mirror"),
+                           "node " + std::to_string(i - n0) + " of body '" + b.name + "' at " + point_text(X.data() + 3 * i) +
+                               " lies beyond the plane and its " + kComponents[k] + " is " + (c == 1 ? "held" : "prescribed") +
+                               " by a boundary condition, but its image, node " + std::to_string(j - n0) + " at " +
+                               point_text(X.data() + 3 * j) + ", is not held the same way: hold the image too, or leave the node to the tie");
+        }
         done = 1;
         Tie t;
         t.slave = {i, k, 1.0};
         t.masters = {{j, k, sign[k]}};
         t.where = where;
         model_.add_tie(std::move(t));
-        ++tied;
       }
     }
     if (tied == 0)
@@ -306,22 +316,32 @@ class TieBuilder {
     }
   }
 
+  // After all entries: nodes on a mirror plane hold their odd components, unless a boundary
+  // condition already constrains them or another plane's tie makes them slaves (a ghost node
+  // on this plane beyond another one; its image lies on this plane too and is held).
+  void finish() {
+    for (const auto& [node, k] : plane_holds_) {
+      const int dof = dof_of(node, k);
+      if (constrained_[dof] || mirror_tied_[3 * std::size_t(node) + k]) continue;
+      constrained_[dof] = 1;
+      model_.add_constraint({dof, nullptr});
+    }
+  }
+
  private:
-  // Holds DOF k of node i at zero unless a boundary condition already constrains it.
-  void hold(int node, int k) {
+  int dof_of(int node, int k) const {
     int body = 0;
     while (node >= model_.bodies()[body].first_node + model_.bodies()[body].num_nodes) ++body;
     const Body& b = model_.bodies()[body];
-    const int dof = first_dof_[body] + (node - b.first_node) * b.element->dofs_per_node() + k;
-    if (constrained_[dof]) return;
-    constrained_[dof] = 1;
-    model_.add_constraint({dof, nullptr});
+    return first_dof_[body] + (node - b.first_node) * b.element->dofs_per_node() + k;
   }
 
   const std::string& file_;
   Model& model_;
   std::vector<int> first_dof_;
-  std::vector<char> constrained_, mirror_tied_;
+  std::vector<char> constrained_;  // 1 held, 2 prescribed (by boundary conditions or plane holds)
+  std::vector<char> mirror_tied_;  // per node and component
+  std::vector<std::pair<int, int>> plane_holds_;
 };
 
 }  // namespace
@@ -350,6 +370,7 @@ void add_ties(const YAML::Node& ties, const std::string& file, Model& model) {
     if (ties[i]["mirror"]) b.mirror(ties[i], key);
     else b.explicit_tie(ties[i], key);
   }
+  b.finish();
 }
 
 }  // namespace tendril::detail

@@ -2,6 +2,7 @@
 // element's parameter schema and its conformance samples.
 #include <cmath>
 #include <memory>
+#include <tuple>
 
 #include <tendril/plugin.hpp>
 
@@ -122,19 +123,32 @@ Schema lattice_schema(bool cylinder) {
       .defaults(std::int64_t{0})
       .at_least(0)
       .at_most(2);
-  s.add("mirror_period", ParamType::IntegerList, "-",
-        "cells between mirror lines of the lattice [along the first, second direction]: the diagonals are mirrored "
-        "across every such line (counted from the corner), so symmetry planes and clamps by mirror ties see a "
-        "mirror-symmetric mesh; 0 = uniform diagonals")
-      .defaults(std::vector<std::int64_t>{0, 0})
-      .size(2);
+  s.add("mirror.i", ParamType::IntegerList, "-",
+        std::string("lattice lines i = k (") + (cylinder ? "x = k length/n_axial" : "x = origin + k lx/nx") +
+            ", ghost rows from -ghost_layers) across which the diagonals are mirrored, making them mirror lines "
+            "of the mesh (for symmetry planes by mirror ties); default none: uniform diagonals")
+      .defaults(std::vector<std::int64_t>{});
+  s.add("mirror.j", ParamType::IntegerList, "-",
+        std::string("the same for lines j = k (") + (cylinder ? "theta = -opening/2 + k opening/n_around" : "y = origin + k ly/ny") + ")")
+      .defaults(std::vector<std::int64_t>{});
   return s;
 }
 
-std::array<int, 2> mirror_period(const Params& p) {
-  const auto& m = p.integers("mirror_period");
-  if (m[0] < 0 || m[1] < 0) throw InputError(p.where("mirror_period"), "mirror periods must be >= 0 (0: uniform diagonals)");
-  return {int(m[0]), int(m[1])};
+// Checked against the lattice's extent (ghost rows included).
+MirrorLines mirror_lines(const Params& p, int nx, int ny, bool closed) {
+  MirrorLines m;
+  const int g = int(p.integer("ghost_layers")), gj = closed ? 0 : g;
+  for (auto [key, lo, hi, out] : {std::tuple{"mirror.i", -g, nx + g, &m.i}, std::tuple{"mirror.j", -gj, closed ? ny - 1 : ny + gj, &m.j}}) {
+    for (std::int64_t k : p.integers(key)) {
+      if (k < lo || k > hi)
+        throw InputError(p.where(key), "mirror line " + std::to_string(k) + " is outside the lattice (" + std::to_string(lo) +
+                                           ".." + std::to_string(hi) + ")");
+      out->push_back(int(k));
+    }
+  }
+  if (closed && m.j.size() % 2 != 0)
+    throw InputError(p.where("mirror.j"), "a closed cylinder needs an even number of mirror lines around");
+  return m;
 }
 
 Mesh make_rectangle(const Params& p, const std::string&) {
@@ -144,14 +158,15 @@ Mesh make_rectangle(const Params& p, const std::string&) {
   if (!(L[0] > 0 && L[1] > 0)) throw InputError(p.where("size"), "side lengths must be positive");
   if (n[0] < 1 || n[1] < 1) throw InputError(p.where("elements"), "needs at least one cell each way");
   return rectangle(L[0], L[1], int(n[0]), int(n[1]), int(p.integer("ghost_layers")), {o[0], o[1], o[2]},
-                   mirror_period(p));
+                   mirror_lines(p, int(n[0]), int(n[1]), false));
 }
 
 Mesh make_cylinder_patch(const Params& p, const std::string&) {
   const auto& n = p.integers("elements");
   if (n[0] < 1 || n[1] < 1) throw InputError(p.where("elements"), "needs at least one cell each way");
   return cylinder_patch(p.real("radius"), p.real("length"), p.real("opening") * M_PI / 180.0, int(n[0]),
-                        int(n[1]), int(p.integer("ghost_layers")), mirror_period(p));
+                        int(n[1]), int(p.integer("ghost_layers")),
+                        mirror_lines(p, int(n[0]), int(n[1]), std::abs(p.real("opening") - 360.0) < 1e-9));
 }
 
 Schema obj_schema() {

@@ -85,20 +85,23 @@ namespace {
 
 // Lattice triangles over nodes (i, j) with a position map; see meshes.hpp for the numbering.
 template <class Position>
-Mesh lattice(int nx, int ny, int g, const std::array<int, 2>& mirror, Position pos, const std::string& description,
+Mesh lattice(int nx, int ny, int g, const MirrorLines& mirror, Position pos, const std::string& description,
              bool periodic = false) {
   if (nx < 1 || ny < 1 || g < 0) throw std::invalid_argument("lattice mesh needs nx, ny >= 1 and ghost_layers >= 0");
   if (periodic && ny < 3) throw std::invalid_argument("a closed lattice needs at least 3 cells around");
-  if (mirror[0] < 0 || mirror[1] < 0) throw std::invalid_argument("mirror_period must be >= 0");
-  if (periodic && mirror[1] > 0 && ny % (2 * mirror[1]) != 0)
-    throw std::invalid_argument("a closed lattice mirrored every " + std::to_string(mirror[1]) +
-                                " cells around needs a multiple of " + std::to_string(2 * mirror[1]) + " cells around");
-  // Block parity of a cell index for a mirror period (floor division: ghost cells at i < 0
-  // are the mirror images of the cells at i >= 0).
-  auto odd_block = [](int i, int period) {
-    if (period == 0) return false;
-    const int b = i >= 0 ? i / period : -((-i - 1) / period) - 1;
-    return (b & 1) != 0;
+  const int gj0 = periodic ? 0 : g;
+  for (int k : mirror.i)
+    if (k < -g || k > nx + g) throw std::invalid_argument("mirror line i = " + std::to_string(k) + " is outside the lattice");
+  for (int k : mirror.j)
+    if (k < -gj0 || k > (periodic ? ny - 1 : ny + gj0))
+      throw std::invalid_argument("mirror line j = " + std::to_string(k) + " is outside the lattice");
+  if (periodic && mirror.j.size() % 2 != 0)
+    throw std::invalid_argument("a closed lattice needs an even number of mirror lines around");
+  // A cell is flipped when an odd number of mirror lines lie at or below its index.
+  auto flipped = [](int i, const std::vector<int>& lines) {
+    int n = 0;
+    for (int k : lines) n += k <= i;
+    return (n & 1) != 0;
   };
   // Ghost triangles that touch no real node would only add nodes without stiffness: drop
   // them, and the nodes they alone use, and number the rest in lattice order. Periodic in j:
@@ -111,7 +114,7 @@ Mesh lattice(int nx, int ny, int g, const std::array<int, 2>& mirror, Position p
   std::vector<std::array<std::array<int, 2>, 3>> tris;
   for (int i = -g; i < nx + g; ++i)
     for (int j = -gj; j < ny + gj; ++j) {
-      if (odd_block(i, mirror[0]) != odd_block(j, mirror[1])) {  // diagonal (i, j)-(i+1, j+1)
+      if (flipped(i, mirror.i) != flipped(periodic ? ((j % ny) + ny) % ny : j, mirror.j)) {  // diagonal (i, j)-(i+1, j+1)
         tris.push_back({{{i, j}, {i + 1, j}, {i + 1, j + 1}}});
         tris.push_back({{{i, j}, {i + 1, j + 1}, {i, j + 1}}});
       } else {  // diagonal (i+1, j)-(i, j+1)
@@ -145,19 +148,19 @@ Mesh lattice(int nx, int ny, int g, const std::array<int, 2>& mirror, Position p
 }  // namespace
 
 Mesh rectangle(double lx, double ly, int nx, int ny, int ghost_layers, const std::array<double, 3>& origin,
-               const std::array<int, 2>& mirror_period) {
+               const MirrorLines& mirror) {
   const double dx = lx / nx, dy = ly / ny;
-  return lattice(nx, ny, ghost_layers, mirror_period,
+  return lattice(nx, ny, ghost_layers, mirror,
                  [&](int i, int j) { return std::array<double, 3>{origin[0] + i * dx, origin[1] + j * dy, origin[2]}; },
                  "rectangle " + std::to_string(nx) + "x" + std::to_string(ny) + " ghost layers " +
                      std::to_string(ghost_layers));
 }
 
 Mesh cylinder_patch(double radius, double length, double opening, int nx, int nt, int ghost_layers,
-                    const std::array<int, 2>& mirror_period) {
+                    const MirrorLines& mirror) {
   const bool closed = std::abs(opening - 2 * M_PI) < 1e-12;
   const double dx = length / nx, dt = opening / nt;
-  return lattice(nx, nt, ghost_layers, mirror_period,
+  return lattice(nx, nt, ghost_layers, mirror,
                  [&](int i, int j) {
                    const double t = -0.5 * opening + j * dt;
                    return std::array<double, 3>{i * dx, radius * std::sin(t), radius * std::cos(t)};

@@ -8,3 +8,7 @@ tendril_add_test(loop_shell_model_test
           test_linear_benchmarks.cpp test_growth.cpp)
 add_dependencies(loop_shell_model_test tendril_static tendril_vtk)
 add_dependencies(loop_shell_model_test tendril_loop_shell)
+
+# Symmetry planes and exact clamps through kernel ties (mirror ties on explicit ghost rows).
+tendril_add_test(loop_shell_ties_test SOURCES test_ties.cpp LIBRARIES loop_shell_math)
+add_dependencies(loop_shell_ties_test tendril_loop_shell)
