@@ -203,6 +203,21 @@ TEST(TiedScenes, SymmetryTieOnASymmetricFrameReproducesTheFullSolution) {
   for (std::size_t i = 0; i < x1.size(); ++i) EXPECT_NEAR(x2[i], x1[i], 1e-13) << i;
 }
 
+TEST(TiedScenes, AMirrorSlaveHeldLikeItsImageStaysHeld) {
+  // The frame with both supports held by the boundary conditions, the one beyond the plane
+  // too: the tie would say the same (its image is held), so it is accepted and changes nothing.
+  std::string yaml = frame(true);
+  const std::string held = "{nodes: [4, 5], fix: all}";
+  yaml.replace(yaml.find(held), held.size(), "{nodes: [0, 4, 5], fix: all}");
+  SceneFixture full(frame(false)), half(yaml);
+  EXPECT_EQ(half.scene->model.num_equations(), 3);
+  auto r1 = full.make_run(), r2 = half.make_run();
+  full.scene->integrator->run(*r1);
+  half.scene->integrator->run(*r2);
+  for (std::size_t i = 0; i < full.scene->model.state().x.size(); ++i)
+    EXPECT_NEAR(half.scene->model.state().x[i], full.scene->model.state().x[i], 1e-13) << i;
+}
+
 TEST(TiedScenes, ChainsOfTiesResolveLikeTheDirectTie) {
   // c follows b follows a (weights 2 and 0.5) equals c following a directly (weight 1).
   auto scene = [](const std::string& ties) {
@@ -275,6 +290,24 @@ TEST_F(TieErrors, ACycleAndASlaveTiedTwice) {
   expect("  - {slave: {body: p, node: 0, dof: uy}, masters: [{body: p, node: 1}]}\n"
          "  - {slave: {body: p, node: 0, dof: [ux, uy]}, masters: [{body: q, node: 0}]}\n",
          11, "ties.1", "body 'p' node 0 uy is the slave of two ties (the other: scene.yaml:10 (ties.0))");
+}
+
+TEST_F(TieErrors, AMirrorSlaveHeldWhileItsImageIsFree) {
+  const auto e = error_of("bodies:\n"
+                          "  - name: bar\n"
+                          "    element: truss\n"
+                          "    mesh: {generator: line, start: [-1, 0, 0], end: [1, 0, 0], elements: 2}\n"
+                          "    material: {E: 2.0e11}\n"
+                          "    section: {A: 1.0e-4}\n"
+                          "    boundary: [{nodes: [0], fix: all}]\n"
+                          "ties:\n"
+                          "  - {body: bar, mirror: {axis: x, at: 0}, side: below, mode: even}\n");
+  ASSERT_TRUE(e.has_value());
+  EXPECT_EQ(e->where().line, 9) << e->what();
+  EXPECT_EQ(e->where().key, "ties.0.mirror") << e->what();
+  EXPECT_TRUE(contains(e->what(), "node 0 of body 'bar' at (-1, 0, 0) lies beyond the plane and its ux is held by a boundary "
+                                  "condition, but its image, node 2 at (1, 0, 0), is not held the same way"))
+      << e->what();
 }
 
 TEST_F(TieErrors, AMirrorNodeWithoutImage) {
