@@ -252,6 +252,7 @@ void ExplicitIntegrator::run(Run& run) {
   System& sys = run.system();
   Model& model = sys.model();
   const dynamics::CommonSettings& c = s_.common;
+  dynamics::refuse_ties(model, "explicit");
   Explicit ex(run, s_);
   int accepted = 0;
   dynamics::Work work;

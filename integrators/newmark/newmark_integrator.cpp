@@ -18,6 +18,7 @@ void NewmarkIntegrator::run(Run& run) {
   Model& model = sys.model();
   RunStats& stats = run.stats();
   const dynamics::CommonSettings& c = s_.common;
+  dynamics::refuse_ties(model, "newmark");
   dynamics::Inertia inertia;
   NewmarkStep stepper(run, s_, inertia);
   stepper.length_scale = c.length_scale ? *c.length_scale : dynamics::default_length_scale(model);

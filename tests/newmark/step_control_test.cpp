@@ -9,6 +9,7 @@
 #include <tendril/error.hpp>
 
 #include "dynamics_harness.hpp"
+#include <tendril_test/dynamics_scenes.hpp>
 
 namespace {
 
@@ -184,6 +185,28 @@ integrator: {type: newmark, dt: 0.01, resume_from: )" + cp + "}\n");
     FAIL() << "expected a layout mismatch";
   } catch (const tendril::Error& e) {
     EXPECT_NE(std::string(e.what()).find("nodes"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+
+namespace {
+
+// Ties are not carried by the dynamics integrators' inertia yet: both refuse them instead of
+// losing the slaves' mass.
+TEST(DynamicsIntegrators, RefuseScenesWithTies) {
+  for (const std::string type : {"newmark", "explicit"}) {
+    std::string text = tendril::testing::two_bar_oscillator(type, "dt: 0.1, t_end: 1");
+    text += "ties:\n  - slave: {body: pair, node: 1, dof: ux}\n    masters: [{body: pair, node: 0, dof: ux, weight: 0.5}]\n";
+    Scene scene(text);
+    try {
+      scene.run(test_dir("ties_" + type));
+      ADD_FAILURE() << type << " ran a scene with ties";
+    } catch (const tendril::Error& e) {
+      const std::string msg = e.what();
+      EXPECT_NE(msg.find(type), std::string::npos) << msg;
+      EXPECT_NE(msg.find("ties"), std::string::npos) << msg;
+    }
   }
 }
 

@@ -42,6 +42,13 @@ void apply_initial_velocity(Model& model, const InitialVelocity& init) {
   }
 }
 
+void refuse_ties(const Model& model, const std::string& integrator) {
+  if (!model.resolved_ties().empty())
+    throw Error("the " + integrator + " integrator does not support ties yet (" + std::to_string(model.resolved_ties().size()) +
+                " tied DOFs in this scene): the slaves' mass would be lost; use the static integrator, or "
+                "merge the tied nodes in the mesh");
+}
+
 double default_length_scale(const Model& model) {
   const auto& X = model.reference_positions();
   if (X.empty()) return 1.0;

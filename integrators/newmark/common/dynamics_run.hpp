@@ -15,6 +15,9 @@ namespace tendril::dynamics {
 
 // v of the free DOFs = velocity + omega x (x - center); rotational DOFs get omega (spatial).
 void apply_initial_velocity(Model& model, const InitialVelocity& init);
+// Throws Error when the model has ties: the dynamic integrators' inertia and velocities are
+// kept per free equation and do not yet carry the slaves' mass and motion.
+void refuse_ties(const Model& model, const std::string& integrator);
 // Diagonal of the reference bounding box (1 if the model is a point).
 double default_length_scale(const Model& model);
 
