@@ -12,8 +12,8 @@
 
 namespace {
 
-double scordelis_lo_deflection(int n) {
-  shell_test::ShellModel m(shell_test::scordelis_lo_scene(n));
+double scordelis_lo_deflection(int n, bool tied_diaphragms = false) {
+  shell_test::ShellModel m(shell_test::scordelis_lo_scene(n, 3, tied_diaphragms));
   const auto ref = m.limit_points();
   m.linear_solve(1.0);
   const double t = 40 * M_PI / 180, edge[3] = {25, -25 * std::sin(t), 25 * std::cos(t)};
@@ -47,6 +47,22 @@ TEST(ScordelisLoRoof, FreeEdgeDeflectionConvergesToKirchhoffLoveValue) {
   EXPECT_NEAR(w[2] / ref, 1.0, 0.015);
   // First-order convergence (the boundary scheme's order): Richardson from 16 and 32.
   EXPECT_NEAR((2 * w[2] - w[1]) / ref, 1.0, 0.01);
+}
+
+// The same roof with explicit ghost rows: diaphragms as kernel mirror ties, free ghost rows
+// beyond the free edges. No row is over-constrained, and it converges much faster.
+TEST(ScordelisLoRoof, TiedDiaphragmsConvergeFaster) {
+  const double ref = shell_test::kScordelisLoKirchhoffLove;
+  std::vector<double> w;
+  for (int n : {8, 16, 32}) {
+    w.push_back(scordelis_lo_deflection(n, true));
+    std::printf("Scordelis-Lo, tied diaphragms, %2d x %2d: w = %.5f (%.4f of %.4f)\n", n, n, w.back(), w.back() / ref, ref);
+  }
+  EXPECT_LT(w[0], w[1]);
+  EXPECT_LT(w[1], w[2]);
+  EXPECT_NEAR(w[1] / ref, 1.0, 0.005);
+  EXPECT_NEAR(w[2] / ref, 1.0, 0.001);
+  EXPECT_LT(std::abs(w[2] - ref), std::abs(w[1] - ref) / 4);  // second order or better
 }
 
 // A concentrated load on a closed cylinder: the load acts at the limit point of the loaded
