@@ -361,16 +361,7 @@ void LoopShellElement::mass(const StateView& state, LocalSink& sink) {
   }
 }
 
-double LoopShellElement::enclosed_volume(const StateView& state) const {
-  double V = 0;
-  const int nq = int(weights_.size());
-  for (int e = 0; e < surface_->num_elements(); ++e)
-    for (int q = 0; q < nq; ++q) {
-      const SurfacePoint P = surface_point(state.x, e, q);
-      V += weights_[q] * P.x.dot(P.a1.cross(P.a2)) / 3.0;
-    }
-  return V;
-}
+double LoopShellElement::enclosed_volume(const StateView& state) const { return quantities(state)[0].second; }
 
 std::vector<NodeWeight> LoopShellElement::node_point(int node) const {
   std::vector<NodeWeight> w;
@@ -378,19 +369,18 @@ std::vector<NodeWeight> LoopShellElement::node_point(int node) const {
   return w;
 }
 
-double LoopShellElement::area(const StateView& state) const {
-  double A = 0;
+std::vector<std::pair<std::string, double>> LoopShellElement::quantities(const StateView& state) const {
+  // V = 1/3 \int x . n dA and A = \int dA over the limit surface.
+  double V = 0, A = 0;
   const int nq = int(weights_.size());
   for (int e = 0; e < surface_->num_elements(); ++e)
     for (int q = 0; q < nq; ++q) {
       const SurfacePoint P = surface_point(state.x, e, q);
-      A += weights_[q] * P.a1.cross(P.a2).norm();
+      const Vec3 n = P.a1.cross(P.a2);
+      V += weights_[q] * P.x.dot(n) / 3.0;
+      A += weights_[q] * n.norm();
     }
-  return A;
-}
-
-std::vector<std::pair<std::string, double>> LoopShellElement::quantities(const StateView& state) const {
-  return {{"enclosed_volume", enclosed_volume(state)}, {"area", area(state)}};
+  return {{"enclosed_volume", V}, {"area", A}};
 }
 
 OutputGeometry LoopShellElement::output(const StateView& state) const {

@@ -54,7 +54,6 @@ class LoopShellElement : public Element {
   std::vector<std::pair<std::string, double>> quantities(const StateView& state) const override;
   // Volume enclosed by the limit surface (meaningful for closed, outward-oriented surfaces).
   double enclosed_volume(const StateView& state) const;
-  double area(const StateView& state) const;  // of the current limit surface
   int separator_size() const { return int(separator_.size()); }
   int num_irregular() const;
 

@@ -1,6 +1,8 @@
 // Closed spheres through the kernel: small pressure against the membrane closed form, and a
 // shrinking reference that must leave the sphere stress-free and scaled.
+#include <array>
 #include <cmath>
+#include <vector>
 #include <cstdio>
 #include <string>
 
@@ -21,6 +23,22 @@ std::string sphere_scene(int level, double R, double E, double nu, double h, con
          "    thickness: " + tendril::format_double(h) + "\n" + extra + shell_test::sphere_supports(R);
 }
 
+// Relative error of each limit point's radial displacement against the membrane solution
+// u = p R_i^2 (1 - nu) / (2 E h), R_i the point's own reference radius: worst and mean.
+struct RadialError { double max = 0, mean = 0; };
+RadialError radial_error(const std::vector<std::array<double, 3>>& ref, const std::vector<std::array<double, 3>>& cur,
+                         double p, double E, double nu, double h) {
+  RadialError r;
+  for (std::size_t i = 0; i < ref.size(); ++i) {
+    const double Ri = shell_test::norm(ref[i]);
+    const double u_exact = p * Ri * Ri * (1 - nu) / (2 * E * h);
+    const double e = (shell_test::norm(cur[i]) - Ri - u_exact) / u_exact;
+    r.max = std::max(r.max, std::abs(e));
+    r.mean += e / double(ref.size());
+  }
+  return r;
+}
+
 }  // namespace
 
 TEST(ClosedSphere, SmallPressureConvergesToMembraneSolution) {
@@ -35,15 +53,7 @@ TEST(ClosedSphere, SmallPressureConvergesToMembraneSolution) {
     ShellModel m(sphere_scene(level, R, E, nu, h, "    pressure: 1.0\n"));
     const auto ref = m.limit_points();
     EXPECT_LE(m.newton(1.0, 1e-8, u_scale), 4);  // a nearly linear problem
-    const auto cur = m.limit_points();
-    double max_err = 0, mean_err = 0;
-    for (std::size_t i = 0; i < ref.size(); ++i) {
-      const double Ri = shell_test::norm(ref[i]);
-      const double u_exact = p * Ri * Ri * (1 - nu) / (2 * E * h);
-      const double e = (shell_test::norm(cur[i]) - Ri - u_exact) / u_exact;
-      max_err = std::max(max_err, std::abs(e));
-      mean_err += e / double(ref.size());
-    }
+    const auto [max_err, mean_err] = radial_error(ref, m.limit_points(), p, E, nu, h);
     std::printf("level %d: radial displacement error max %.3e, mean %.3e\n", level, max_err, mean_err);
     EXPECT_LT(max_err, 0.6 * previous_max) << "level " << level;
     EXPECT_LT(std::abs(mean_err), 0.6 * previous_mean) << "level " << level;
@@ -87,15 +97,7 @@ TEST(ClosedSphere, VeryThinSheetsStayWellConditioned) {
     ShellModel m(sphere_scene(4, R, E, nu, h, "    pressure: " + tendril::format_double(p) + "\n"));
     const auto ref = m.limit_points();
     const int iterations = m.newton(1.0, 1e-8, u_scale);
-    const auto cur = m.limit_points();
-    double max_err = 0, mean_err = 0;
-    for (std::size_t i = 0; i < ref.size(); ++i) {
-      const double Ri = shell_test::norm(ref[i]);
-      const double u_exact = p * Ri * Ri * (1 - nu) / (2 * E * h);
-      const double e = (shell_test::norm(cur[i]) - Ri - u_exact) / u_exact;
-      max_err = std::max(max_err, std::abs(e));
-      mean_err += e / double(ref.size());
-    }
+    const auto [max_err, mean_err] = radial_error(ref, m.limit_points(), p, E, nu, h);
     std::printf("R/h = %.0e: %d Newton iterations, radial displacement error max %.3e, mean %.3e\n", R / h, iterations,
                 max_err, mean_err);
     EXPECT_LE(iterations, 4) << "R/h = " << R / h;
