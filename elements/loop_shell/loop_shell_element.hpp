@@ -55,7 +55,6 @@ class LoopShellElement : public Element {
   std::vector<std::pair<std::string, double>> quantities(const StateView& state) const override;
   // Volume enclosed by the limit surface (meaningful for closed, outward-oriented surfaces).
   double enclosed_volume(const StateView& state) const;
-  double area(const StateView& state) const;  // of the current limit surface
   int num_irregular() const;
 
  private:
