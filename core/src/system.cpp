@@ -18,13 +18,18 @@ struct ContributionMap {
   std::uint64_t version = ~std::uint64_t(0);
   std::vector<int> group_dof_offset;  // per group, start in `dof`
   std::vector<int> dof;               // global DOF per local entry
-  std::vector<long> group_pos_offset; // per group, start in `pos`
-  std::vector<int> pos;               // CSC position per local (i, j), or -1 (constrained / lower)
+  // Per plain group, the local entries (i * m + j) that are added and their CSC positions:
+  // only upper-triangle entries of free equations, so the scatter loop has no branch (a
+  // branch on every local entry mispredicts about half the time: local and equation orders
+  // differ).
+  std::vector<long> group_entry_offset;  // per group, start in `local` / `pos`
+  std::vector<int> local;
+  std::vector<int> pos;
   // Groups that touch a tie's slave (empty without ties): their local entry k = i m + j goes
   // to several slots with weights (T^T K T). They are summed into a buffer of the slots
   // `tied_slot` under a lock and added to the matrix after the contribution's evaluate: a
   // slave and its masters may belong to groups another thread adds at the same time.
-  std::vector<int> group_tied;        // per group: -1 (plain, uses `pos`) or index into tied_begin
+  std::vector<int> group_tied;        // per group: -1 (plain, uses `local`/`pos`) or into tied_begin
   std::vector<long> tied_begin;       // per tied group, start in tied_k / tied_c / tied_w
   std::vector<int> tied_k;            // local entry
   std::vector<int> tied_c;            // index into tied_slot
@@ -60,9 +65,10 @@ class ScatterSink final : public LocalSink {
     if (K && K_) {
       const int tied = map_.group_tied.empty() ? -1 : map_.group_tied[group];
       if (tied < 0) {
-        const int* pos = map_.pos.data() + map_.group_pos_offset[group];
-        for (int k = 0; k < m * m; ++k)
-          if (pos[k] >= 0) K_[pos[k]] += K[k];
+        const int* local = map_.local.data();
+        const int* pos = map_.pos.data();
+        for (long e = map_.group_entry_offset[group]; e < map_.group_entry_offset[group + 1]; ++e)
+          K_[pos[e]] += K[local[e]];
       } else {
         std::lock_guard<std::mutex> lock(tied_mutex_);
         for (long e = map_.tied_begin[tied]; e < map_.tied_begin[tied + 1]; ++e)
@@ -133,6 +139,10 @@ void System::rebuild_pattern() {
   maps.assign(contribs.size(), {});
   std::vector<std::vector<int>> cols(n);
   for (int e = 0; e < n; ++e) cols[e].push_back(e);  // every equation keeps its diagonal
+  // Which nodes each node is coupled with by plain groups (a group couples every DOF of its
+  // nodes, so that part of the pattern follows from node pairs: far fewer than DOF pairs).
+  const int num_nodes = model_.num_nodes();
+  std::vector<std::vector<int>> coupled(num_nodes);
   std::vector<std::vector<std::pair<int, double>>> terms;  // per local DOF of a tied group
   auto group_terms = [&](const int* dof, int m) {
     terms.resize(m);
@@ -144,20 +154,19 @@ void System::rebuild_pattern() {
     auto& map = maps[c];
     map.version = contribs[c]->topology_version();
     map.group_dof_offset.assign(1, 0);
-    map.group_pos_offset.assign(1, 0);
     if (ties) map.group_tied.assign(cl.size(), -1);
     for (int g = 0; g < cl.size(); ++g) {
       const int* nodes = cl.group(g);
-      for (int a = 0; a < cl.group_size(g); ++a) {
+      const int size = cl.group_size(g);
+      for (int a = 0; a < size; ++a) {
         const int node = nodes[a];
-        if (node < 0 || node >= model_.num_nodes())
+        if (node < 0 || node >= num_nodes)
           throw Error("a contribution couples node " + std::to_string(node) + ", which is outside the model");
         const int f = model_.node_first_dof(node);
         for (int k = 0; k < model_.node_dofs(node); ++k) map.dof.push_back(f + k);
       }
       const int m = int(map.dof.size()) - map.group_dof_offset.back();
       map.group_dof_offset.push_back(int(map.dof.size()));
-      map.group_pos_offset.push_back(map.group_pos_offset.back() + long(m) * m);
       const int* dof = map.dof.data() + map.group_dof_offset[g];
       bool tied = false;
       for (int i = 0; ties && i < m && !tied; ++i) tied = model_.slave_tie(dof[i]) >= 0;
@@ -171,15 +180,27 @@ void System::rebuild_pattern() {
                 if (J >= I) cols[J].push_back(I);
         continue;
       }
-      for (int i = 0; i < m; ++i) {
-        const int I = model_.equation(dof[i]);
-        if (I < 0) continue;
-        for (int j = 0; j < m; ++j) {
-          const int J = model_.equation(dof[j]);
-          if (J >= I) cols[J].push_back(I);
+      for (int a = 0; a < size; ++a) coupled[nodes[a]].insert(coupled[nodes[a]].end(), nodes, nodes + size);
+    }
+  }
+  // Column J (a DOF of node b) holds every equation I <= J of the nodes coupled with b.
+  for (int b = 0; b < num_nodes; ++b) {
+    auto& nb = coupled[b];
+    std::sort(nb.begin(), nb.end());
+    nb.erase(std::unique(nb.begin(), nb.end()), nb.end());
+    const int fb = model_.node_first_dof(b);
+    for (int kb = 0; kb < model_.node_dofs(b); ++kb) {
+      const int J = model_.equation(fb + kb);
+      if (J < 0) continue;
+      for (int a : nb) {
+        const int fa = model_.node_first_dof(a);
+        for (int ka = 0; ka < model_.node_dofs(a); ++ka) {
+          const int I = model_.equation(fa + ka);
+          if (I >= 0 && I <= J) cols[J].push_back(I);
         }
       }
     }
+    std::vector<int>().swap(nb);
   }
   K_ = SparseMatrix{};
   K_.n = n;
@@ -194,12 +215,20 @@ void System::rebuild_pattern() {
   for (int j = 0; j < n; ++j) K_.row.insert(K_.row.end(), cols[j].begin(), cols[j].end());
   K_.value.assign(K_.row.size(), 0.0);
   K_.pattern_id = ++pattern_rebuilds_;
-  // Scatter positions: local (i, j) -> upper-triangle slot of (min, max); the mirrored local
-  // entry maps to -1 so symmetric blocks are added once.
+  // Scatter entries: local (i, j) -> upper-triangle slot of (min, max); the mirrored local
+  // entry is left out so symmetric blocks are added once.
   for (std::size_t c = 0; c < contribs.size(); ++c) {
     auto& map = maps[c];
     const int groups = int(map.group_dof_offset.size()) - 1;
-    map.pos.assign(map.group_pos_offset.back(), -1);
+    map.group_entry_offset.assign(1, 0);
+    long upper = 0;  // entries of the groups' upper triangles, about what is stored
+    for (int g = 0; g < groups; ++g) {
+      const long m = map.group_dof_offset[g + 1] - map.group_dof_offset[g];
+      upper += m * (m + 1) / 2;
+    }
+    map.local.reserve(upper);
+    map.pos.reserve(upper);
+    std::vector<std::pair<int, int>> rows;  // (equation, local index) of a group, by equation
     std::vector<int> compact;  // CSC position -> index into tied_slot (tied contributions only)
     for (int g = 0; g < groups; ++g) {
       const int d0 = map.group_dof_offset[g];
@@ -226,20 +255,28 @@ void System::rebuild_pattern() {
                 map.tied_w.push_back(wi * wj);
               }
         map.tied_begin.push_back(long(map.tied_k.size()));
+        map.group_entry_offset.push_back(long(map.pos.size()));
         continue;
       }
-      int* pos = map.pos.data() + map.group_pos_offset[g];
-      for (int i = 0; i < m; ++i) {
-        const int I = model_.equation(map.dof[d0 + i]);
-        if (I < 0) continue;
-        for (int j = 0; j < m; ++j) {
-          const int J = model_.equation(map.dof[d0 + j]);
-          if (J < 0) continue;
-          // Upper triangle only: the mirrored local entry (I > J) is the same number. A node
-          // listed twice in a group maps several local entries onto one slot, all added.
-          if (I <= J) pos[i * m + j] = K_.find(I, J);
+      rows.clear();
+      for (int i = 0; i < m; ++i)
+        if (const int I = model_.equation(map.dof[d0 + i]); I >= 0) rows.push_back({I, i});
+      std::sort(rows.begin(), rows.end());
+      for (int j = 0; j < m; ++j) {
+        const int J = model_.equation(map.dof[d0 + j]);
+        if (J < 0) continue;
+        // Upper triangle only: the mirrored local entry (I > J) is the same number. The
+        // group's rows are found by one walk down the sorted column. A node listed twice in a
+        // group maps several local entries onto one slot, all added.
+        int p = K_.col_ptr[J];
+        for (const auto& [I, i] : rows) {
+          if (I > J) break;
+          while (K_.row[p] < I) ++p;
+          map.local.push_back(i * m + j);
+          map.pos.push_back(p);
         }
       }
+      map.group_entry_offset.push_back(long(map.pos.size()));
     }
   }
   M_ = K_;

@@ -10,7 +10,9 @@
 
 #include "boundary_ghosts.hpp"
 #include "loop_basis.hpp"
+#include "parallel_split.hpp"
 #include "quadrature.hpp"
+#include "tangent_kernel.hpp"
 
 namespace tendril::loop_shell {
 namespace {
@@ -138,39 +140,13 @@ LoopShellElement::LoopShellElement(const ElementArgs& args, ShellProperties prop
       }
   }
 
-  // Two-way split for parallel assembly: sort the elements along the longest extent of the
-  // mesh, give each half to one thread, and move the elements of the second half that share
-  // a node with the first half into a separator evaluated afterwards. The halves share no
-  // node, so their blocks go to the sink concurrently (LocalSink::add's contract), with a
-  // single fork/join per evaluation (colour-by-colour barriers cost more than they save on
-  // a loaded 2-core machine).
-  std::array<double, 3> lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
-  for (const auto& p : m.nodes)
-    for (int k = 0; k < 3; ++k) { lo[k] = std::min(lo[k], p[k]); hi[k] = std::max(hi[k], p[k]); }
-  int axis = 0;
-  for (int k = 1; k < 3; ++k) if (hi[k] - lo[k] > hi[axis] - lo[axis]) axis = k;
-  std::vector<std::pair<double, int>> order(ne);
-  for (int e = 0; e < ne; ++e) {
-    const auto& t = surface_->net().triangles[surface_->element_triangle(e)];
-    double c = 0;
-    for (int v : t) c += v < m.num_nodes() ? m.nodes[v][axis] : 0.0;
-    order[e] = {c, e};
-  }
-  std::sort(order.begin(), order.end());
-  std::vector<char> in_first(m.num_nodes(), 0);
-  for (int i = 0; i < ne / 2; ++i) {
-    const int e = order[i].second;
-    first_half_.push_back(e);
-    const int* g = couplings_.group(e);
-    for (int k = 0; k < couplings_.group_size(e); ++k) in_first[g[k] - first_node()] = 1;
-  }
-  for (int i = ne / 2; i < ne; ++i) {
-    const int e = order[i].second;
-    const int* g = couplings_.group(e);
-    bool touches = false;
-    for (int k = 0; k < couplings_.group_size(e); ++k) touches |= in_first[g[k] - first_node()] != 0;
-    (touches ? separator_ : second_half_).push_back(e);
-  }
+  // Phases for two threads (parallel_split.hpp), from the elements' control-triangle
+  // centroids; bodies below 2000 elements run serially (evaluate()).
+  std::vector<std::array<double, 3>> centroid(ne, {0.0, 0.0, 0.0});
+  for (int e = 0; e < ne; ++e)
+    for (int v : surface_->net().triangles[surface_->element_triangle(e)])
+      for (int k = 0; k < 3; ++k) centroid[e][k] += v < m.num_nodes() ? m.nodes[v][k] / 3.0 : 0.0;
+  split_ = split_for_two_threads(couplings_, first_node(), m.num_nodes(), centroid, 200);
 }
 
 int LoopShellElement::num_irregular() const {
@@ -234,26 +210,20 @@ LoopShellElement::LoadState LoopShellElement::loads_at(double t) const {
 
 // One element's energy, gradient (3n) and tangent (3n x 3n, row-major). N is the number of
 // control nodes when known at compile time (12 on regular patches) or Eigen::Dynamic.
-//
-// Every surface quantity is z_k = sum_a T_ka x_a (T: 6 x n shape table), so with the point
-// Hessian H (18 x 18, blocks (k, i), (l, j)) the tangent splits by Cartesian components:
-// K[3a+i][3b+j] = sum_q (T^T G^ij T)_ab with G^ij_kl = H(3k+i, 3l+j) -- six small products
-// instead of one with the 3x sparser Kronecker matrix T (x) I3.
+// Every surface quantity is z_k = sum_a T_ka x_a (T: 6 x n shape table); the tangent is the
+// point Hessians chained through T (tangent_kernel.hpp).
 template <int N>
 void LoopShellElement::element_block(const double* x, int e, const LoadState& L, bool grad, bool hess,
                                      double* f, double* K, Energies& en) const {
   using TMat = Eigen::Matrix<double, 6, N, Eigen::RowMajor>;
-  using NMat = Eigen::Matrix<double, N, N>;
   const int n = couplings_.group_size(e);
   const int* g = couplings_.group(e);
   Eigen::Matrix<double, N, 3> X(n, 3);
   for (int a = 0; a < n; ++a)
     for (int i = 0; i < 3; ++i) X(a, i) = x[3 * g[a] + i];
   Eigen::Matrix<double, N, 3> F = Eigen::Matrix<double, N, 3>::Zero(n, 3);
-  NMat Kij[3][3];
-  if (hess)
-    for (int i = 0; i < 3; ++i)
-      for (int j = i; j < 3; ++j) Kij[i][j] = NMat::Zero(n, n);
+  TangentPoints tangent;
+  tangent.n = n;
   const int nq = int(weights_.size());
   for (int q = 0; q < nq; ++q) {
     const Eigen::Map<const TMat> T(table(e, q), 6, n);
@@ -262,12 +232,12 @@ void LoopShellElement::element_block(const double* x, int e, const LoadState& L,
     P.x = Z.row(0).transpose(); P.a1 = Z.row(1).transpose(); P.a2 = Z.row(2).transpose();
     P.a11 = Z.row(3).transpose(); P.a22 = Z.row(4).transpose(); P.a12 = Z.row(5).transpose();
     const ReferencePoint ref = reference(e, q, L);
-    PointEnergy pe;
+    PointRows pe;
     add_kirchhoff_love(P, ref, props_.thickness, grad, hess, pe);
     en.membrane += pe.membrane;
     en.bending += pe.bending;
     if (L.p != 0.0)  // the volume integral runs over the parameter domain
-      en.pressure -= L.p * add_pressure(P, L.p, weights_[q], grad, hess, pe.gradient, pe.hessian);
+      en.pressure -= L.p * add_pressure(P, L.p, weights_[q], grad, hess, pe.gradient, pe.rows);
     if (L.body) {
       en.body -= ref.weight * L.b.dot(P.x);
       pe.gradient.segment<3>(0) -= ref.weight * L.b;
@@ -276,26 +246,16 @@ void LoopShellElement::element_block(const double* x, int e, const LoadState& L,
     const Eigen::Map<const Eigen::Matrix<double, 6, 3, Eigen::RowMajor>> Gm(pe.gradient.data());
     F.noalias() += T.transpose().lazyProduct(Gm);
     if (!hess) continue;
-    for (int i = 0; i < 3; ++i)
-      for (int j = i; j < 3; ++j) {
-        Eigen::Matrix<double, 6, 6> G;
-        for (int k = 0; k < 6; ++k)
-          for (int l = 0; l < 6; ++l) G(k, l) = pe.hessian(3 * k + i, 3 * l + j);
-        const Eigen::Matrix<double, 6, N> GT = G.lazyProduct(T);
-        Kij[i][j].noalias() += T.transpose().lazyProduct(GT);
-      }
+    tangent.T[q] = T.data();
+    Eigen::Map<HessianRows>(tangent.rows[q]) = pe.rows;
+    Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(tangent.normal_block[q]) = pe.normal_block;
+    Eigen::Map<Vec3>(tangent.normal[q]) = pe.normal;
+    tangent.points = q + 1;
   }
   if (!grad) return;
   for (int a = 0; a < n; ++a)
     for (int i = 0; i < 3; ++i) f[3 * a + i] = F(a, i);
-  if (!hess) return;
-  const int m = 3 * n;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) {
-      const NMat& B = i <= j ? Kij[i][j] : Kij[j][i];
-      for (int a = 0; a < n; ++a)
-        for (int b = 0; b < n; ++b) K[std::size_t(3 * a + i) * m + 3 * b + j] = i <= j ? B(a, b) : B(b, a);
-    }
+  if (hess) contract_tangent(tangent, K);
 }
 
 void LoopShellElement::evaluate(const StateView& state, LocalSink& sink) {
@@ -318,15 +278,18 @@ void LoopShellElement::evaluate(const StateView& state, LocalSink& sink) {
   const bool parallel = surface_->num_elements() >= 2000 && omp_get_max_threads() > 1;
 #pragma omp parallel num_threads(2) if (parallel)
   {
-    if (omp_get_num_threads() == 1) {
-      run(first_half_, parts[0]);
-      run(second_half_, parts[1]);
-    } else {
-      const int t = omp_get_thread_num();
-      run(t == 0 ? first_half_ : second_half_, parts[t]);
+    const int t = omp_get_thread_num();
+    for (const auto& phase : split_.phases) {
+      if (omp_get_num_threads() == 1) {
+        run(phase[0], parts[0]);
+        run(phase[1], parts[1]);
+      } else {
+        run(phase[t], parts[t]);
+      }
+#pragma omp barrier
     }
   }
-  run(separator_, parts[2]);
+  run(split_.serial, parts[2]);
   if (want.energy) {
     const double sum[4] = {parts[0].membrane + parts[1].membrane + parts[2].membrane,
                            parts[0].bending + parts[1].bending + parts[2].bending,

@@ -13,6 +13,7 @@
 #include "growth.hpp"
 #include "kirchhoff_love.hpp"
 #include "limit_mask.hpp"
+#include "parallel_split.hpp"
 #include "subdivision_surface.hpp"
 
 namespace tendril::loop_shell {
@@ -54,7 +55,6 @@ class LoopShellElement : public Element {
   std::vector<std::pair<std::string, double>> quantities(const StateView& state) const override;
   // Volume enclosed by the limit surface (meaningful for closed, outward-oriented surfaces).
   double enclosed_volume(const StateView& state) const;
-  int separator_size() const { return int(separator_.size()); }
   int num_irregular() const;
 
  private:
@@ -83,8 +83,7 @@ class LoopShellElement : public Element {
   std::vector<ElementData> data_;
   std::vector<ReferencePoint> reference_;  // per element and quadrature point, at s = 1
   std::vector<GrowthFrame> growth_frames_; // per element and quadrature point, if growth is on
-  // Parallel assembly: the halves share no node; the separator runs after them.
-  std::vector<int> first_half_, second_half_, separator_;
+  ParallelPhases split_;  // parallel assembly (parallel_split.hpp)
   int max_nodes_ = 0;
   std::vector<Weights> limit_masks_;  // per real node, over body-local real nodes
 };
