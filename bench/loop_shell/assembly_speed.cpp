@@ -19,30 +19,14 @@
 #include <tendril/scene.hpp>
 #include <tendril/system.hpp>
 
+#include "bench_tools.hpp"
 #include "pressurised_sphere.hpp"
 
 namespace {
-
+using shell_bench::median;
+using shell_bench::NullSink;
 double wall() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
-double thread_cpu() {
-  timespec t;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return t.tv_sec + 1e-9 * t.tv_nsec;
-}
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
-
-// Receives blocks and drops them: times the element alone, without the kernel's scatter.
-class NullSink : public tendril::LocalSink {
- public:
-  NullSink() { request_ = {true, true, true}; }
-  void add(int, const double* f, const double* K) override { if (f && K) sink_ += f[0] + K[0]; }
-  void add_energy(int, double v) override { sink_ += v; }
-  double sink_ = 0;
-};
-
+double thread_cpu() { return shell_bench::cpu_seconds(CLOCK_THREAD_CPUTIME_ID); }
 }  // namespace
 
 int main(int argc, char** argv) {

@@ -17,29 +17,14 @@
 #include <tendril/scene.hpp>
 #include <tendril/system.hpp>
 
+#include "bench_tools.hpp"
 #include "pressurised_sphere.hpp"
 
 namespace {
-double cpu_seconds() {
-  timespec t;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return t.tv_sec + 1e-9 * t.tv_nsec;
-}
-// Receives blocks and drops them: times the element alone, without the kernel's scatter.
-class NullSink : public tendril::LocalSink {
- public:
-  NullSink() { request_ = {true, true, true}; }
-  void add(int, const double* f, const double* K) override { if (f && K) sink_ += f[0] + K[0]; }
-  void add_energy(int, double v) override { sink_ += v; }
-  double sink_ = 0;
-};
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
+using shell_bench::cpu_seconds;
+using shell_bench::median;
+using shell_bench::NullSink;
+using shell_bench::seconds_since;
 }  // namespace
 
 int main(int argc, char** argv) {

@@ -18,14 +18,12 @@
 #include <tendril/scene.hpp>
 #include <tendril_test/recording_run.hpp>
 
+#include "bench_tools.hpp"
 #include "pressurised_sphere.hpp"
 
 namespace {
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
+using shell_bench::median;
 
 struct Result {
   double wall = 0, assembly = 0, factorization = 0, solve = 0, u_mean = 0;
