@@ -11,6 +11,7 @@
 #include "scene_fixture.hpp"
 #include "tendril/system.hpp"
 #include "tie_algebra.hpp"
+#include <tendril_test/svk_bar.hpp>
 
 using tendril::testing::SceneFixture;
 
@@ -18,17 +19,9 @@ namespace {
 
 constexpr double EA = 2.0e11 * 1.0e-4;
 
-// Force a straight SVK bar of reference length 1 transmits at stretch s: EA s (s^2 - 1) / 2,
-// and its inverse on the stable branch (bisection).
-double svk_force(double s) { return EA * s * (s * s - 1) / 2; }
-double svk_stretch(double N) {
-  double lo = 1 / std::sqrt(3.0), hi = 10.0;
-  for (int i = 0; i < 200; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (svk_force(mid) < N ? lo : hi) = mid;
-  }
-  return 0.5 * (lo + hi);
-}
+// The straight SVK bar's force at stretch s and its inverse (tendril_test/svk_bar.hpp).
+double svk_force(double s) { return tendril::testing::svk_bar_force(EA, s); }
+double svk_stretch(double N) { return tendril::testing::svk_bar_stretch(EA, N); }
 
 const std::string kBar = "    element: truss\n    material: {E: 2.0e11, density: 7800}\n    section: {A: 1.0e-4}\n";
 const std::string kStatic = "integrator: {type: static, method: load, steps: 4, adaptive: false, tolerance: 1e-12}\n";

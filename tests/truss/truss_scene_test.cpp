@@ -8,6 +8,7 @@
 #include <tendril/output.hpp>
 
 #include "recording_run.hpp"
+#include <tendril_test/svk_bar.hpp>
 
 namespace {
 
@@ -15,17 +16,9 @@ using tendril::testing::SceneFixture;
 
 constexpr double E_mod = 2.0e11, A = 1.0e-4, EA = E_mod * A, L = 2.0;
 
-// Uniaxial SVK: the force a bar of stretch λ transmits, N(λ) = EA λ (λ² - 1) / 2.
-double svk_force(double stretch) { return EA * stretch * (stretch * stretch - 1) / 2; }
-// Inverse on the stable branch λ > 1/√3 (where dN/dλ > 0), by bisection.
-double svk_stretch(double N) {
-  double lo = 1 / std::sqrt(3.0), hi = 10.0;
-  for (int i = 0; i < 200; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (svk_force(mid) < N ? lo : hi) = mid;
-  }
-  return 0.5 * (lo + hi);
-}
+// Uniaxial SVK, N(λ) = EA λ (λ² - 1) / 2, and its inverse (tendril_test/svk_bar.hpp).
+double svk_force(double stretch) { return tendril::testing::svk_bar_force(EA, stretch); }
+double svk_stretch(double N) { return tendril::testing::svk_bar_stretch(EA, N); }
 
 // A bar of 4 elements along x, clamped at x = 0, held on its axis, pulled at x = L by
 // F·t, with reference lengths growing as l(t) = 1 + growth_rate·t.
