@@ -77,11 +77,10 @@ TEST(NewmarkStepControl, DivergentNewtonIsRejectedAndDtMinStopsTheRun) {
   EXPECT_EQ(s.model().state().t, 0.0);  // back at the last accepted state
 }
 
-TEST(NewmarkStepControl, IndefiniteEffectiveTangentIsARejectedStep) {
-  // Two bars squeezed between fixed ends by growth l = 1.2: compressed, so the transverse
-  // stiffness of the middle node is N/L < 0. With a large dt, K + M/(beta h^2) is indefinite
-  // and Cholesky fails; the step must be retried smaller (until M/(beta h^2) wins), not crash.
-  Scene s(R"(
+// Two bars squeezed between fixed ends by growth l = 1.2 (the middle node's transverse
+// stiffness N/L is negative), with a dt large enough to make K + M/(beta h^2) indefinite.
+std::string squeezed_pair(const std::string& settings) {
+  return R"(
 bodies:
   - name: pair
     element: truss
@@ -92,8 +91,14 @@ bodies:
     boundary:
       - {nodes: [0, 2], fix: all}
       - {nodes: [1], fix: [uz]}
-integrator: {type: newmark, dt: 10, t_end: 20, adaptive: false, indefinite: reject, initial: {velocity: [0, 1.0e-6, 0]}}
-)");
+integrator: {type: newmark, dt: 10, t_end: 20, adaptive: false, )" + settings + "initial: {velocity: [0, 1.0e-6, 0]}}\n";
+}
+
+TEST(NewmarkStepControl, IndefiniteEffectiveTangentIsARejectedStep) {
+  // Two bars squeezed between fixed ends by growth l = 1.2: compressed, so the transverse
+  // stiffness of the middle node is N/L < 0. With a large dt, K + M/(beta h^2) is indefinite
+  // and Cholesky fails; the step must be retried smaller (until M/(beta h^2) wins), not crash.
+  Scene s(squeezed_pair("indefinite: reject, "));
   auto run = s.run(test_dir("indefinite"));
   EXPECT_GE(run->stats().rejected_steps, 1);
   bool logged = false;
@@ -105,19 +110,7 @@ integrator: {type: newmark, dt: 10, t_end: 20, adaptive: false, indefinite: reje
 TEST(NewmarkStepControl, IndefiniteEffectiveTangentSwitchesToLDLT) {
   // The same squeezed pair with the default `indefinite: ldlt`: no rejection, the step is
   // solved with LDL^T (the middle node then starts to buckle sideways, as it physically must).
-  Scene s(R"(
-bodies:
-  - name: pair
-    element: truss
-    mesh: {generator: explicit, nodes: [[0, 0, 0], [1, 0, 0], [2, 0, 0]], cells: [[0, 1], [1, 2]]}
-    material: {E: 100, density: 1.0}
-    section: {A: 1.0}
-    growth: 1.2
-    boundary:
-      - {nodes: [0, 2], fix: all}
-      - {nodes: [1], fix: [uz]}
-integrator: {type: newmark, dt: 10, t_end: 20, adaptive: false, initial: {velocity: [0, 1.0e-6, 0]}}
-)");
+  Scene s(squeezed_pair(""));
   auto run = s.run(test_dir("indefinite_ldlt"));
   EXPECT_EQ(run->stats().rejected_steps, 0);
   EXPECT_EQ(s.scene->model.num_equations(), 2);

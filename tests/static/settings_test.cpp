@@ -5,25 +5,14 @@
 #include <tendril/error.hpp>
 
 #include "recording_run.hpp"
+#include <tendril_test/von_mises_scene.hpp>
 
 namespace {
 
 using tendril::testing::SceneFixture;
 
 std::string scene(const std::string& integrator, const std::string& scale = ", scale: {type: linear, slope: 1}") {
-  return R"(
-bodies:
-  - name: truss
-    element: truss
-    mesh: {generator: explicit, nodes: [[-1, 0, 0], [0, 0.1, 0], [1, 0, 0]], cells: [[0, 1], [1, 2]]}
-    material: {E: 2.0e11}
-    section: {A: 1.0e-4}
-    boundary:
-      - {nodes: [0, 2], fix: all}
-      - {nodes: [1], fix: [uz]}
-    loads:
-      - {nodes: [1], force: [0, -1.0e4, 0])" + scale + R"(}
-integrator: )" + integrator + "\n";
+  return tendril::testing::von_mises_truss(integrator, scale);
 }
 
 // Loads (and, if it loads, runs) the scene; returns the InputError's text ("" if none).

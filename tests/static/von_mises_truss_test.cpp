@@ -23,6 +23,7 @@
 #include <tendril/output.hpp>
 
 #include "recording_run.hpp"
+#include <tendril_test/von_mises_scene.hpp>
 
 namespace {
 
@@ -42,21 +43,7 @@ const double w_snap = h * (1 + 2 / std::sqrt(3.0));
 const double P_max = 2 * EA * h * h * h / (3 * std::sqrt(3.0) * L * L * L);
 
 // The scene: apex = node 1, held in the plane of the truss (uz), free in ux and uy.
-std::string scene(const std::string& integrator) {
-  return R"(
-bodies:
-  - name: truss
-    element: truss
-    mesh: {generator: explicit, nodes: [[-1, 0, 0], [0, 0.1, 0], [1, 0, 0]], cells: [[0, 1], [1, 2]]}
-    material: {E: 2.0e11}
-    section: {A: 1.0e-4}
-    boundary:
-      - {nodes: [0, 2], fix: all}
-      - {nodes: [1], fix: [uz]}
-    loads:
-      - {nodes: [1], force: [0, -1.0e4, 0], scale: {type: linear, slope: 1}}
-integrator: )" + integrator + "\n";
-}
+std::string scene(const std::string& integrator) { return tendril::testing::von_mises_truss(integrator); }
 
 struct PathPoint {
   double w, ux, P;
