@@ -78,10 +78,23 @@ OrderParametersObserver::OrderParametersObserver(const ObserverArgs& args)
     sheet_ = model.find_body(sheet_name_);
     if (sheet_ < 0) throw InputError(p.where("sheet"), "no body named '" + sheet_name_ + "'");
   }
-  if (p.boolean("compute.contact_fraction"))
-    throw InputError(p.where("compute.contact_fraction"),
-                     "the sheet contact fraction Omega_c/Omega needs the contact records of sheet self-contact, which no "
-                     "interaction provides yet; set compute.contact_fraction: false");
+  if (p.boolean("compute.contact_fraction")) {
+    // Any interaction that reports the quantity self_contact_fraction.<sheet> provides it
+    // (hertz_coulomb does when it searches sheet–sheet pairs).
+    if (sheet_ < 0)
+      throw InputError(p.where("compute.contact_fraction"), "compute.contact_fraction needs the sheet: give 'sheet'");
+    fraction_key_ = "self_contact_fraction." + sheet_name_;
+    const StateView view = model.view();
+    for (std::size_t i = 0; i < model.interactions().size() && fraction_source_ < 0; ++i)
+      if (const auto& in = model.interactions()[i]; in.model)
+        for (const auto& [name, value] : in.model->quantities(view))
+          if (name == fraction_key_) fraction_source_ = int(i);
+    if (fraction_source_ < 0)
+      throw InputError(p.where("compute.contact_fraction"),
+                       "no interaction reports the self-contact fraction of sheet '" + sheet_name_ +
+                           "': add a hertz_coulomb interaction over it that searches sheet-sheet pairs, or set "
+                           "compute.contact_fraction: false");
+  }
   want_D_ = p.boolean("compute.turning_disorder");
   want_chirality_ = p.boolean("compute.chirality");
   want_torsion_ = p.boolean("compute.torsion");
@@ -97,6 +110,7 @@ OrderParametersObserver::OrderParametersObserver(const ObserverArgs& args)
   thresholds_.disorder = p.real("thresholds.disorder");
   thresholds_.chirality = p.real("thresholds.chirality");
   thresholds_.torsion = p.real("thresholds.torsion");
+  thresholds_.contact_fraction = p.real("thresholds.contact_fraction");
 
   const Body& b = model.bodies()[body_];
   const StateView view = model.view();
@@ -141,6 +155,7 @@ OrderParametersObserver::OrderParametersObserver(const ObserverArgs& args)
   if (want_torsion_) columns_.push_back("torsional_order");
   if (want_winding_) columns_.insert(columns_.end(), {"winding_number", "strands"});
   if (want_loops_ || want_phase_) columns_.insert(columns_.end(), {"self_contacts", "loops"});
+  if (fraction_source_ >= 0) columns_.push_back("contact_fraction");
   if (want_energies_) {
     columns_.insert(columns_.end(), {"bending", "torsion", "membrane"});
     if (GJ_ > 0) columns_.push_back("torsion_energy_order");
@@ -184,6 +199,9 @@ void OrderParametersObserver::observe(const Run& run, const StepInfo& info) {
     v["self_contacts"] = in.contacts = sc.contacts;
     v["loops"] = sc.loops;
   }
+  if (fraction_source_ >= 0)
+    for (const auto& [name, value] : system.model().interactions()[fraction_source_].model->quantities(view))
+      if (name == fraction_key_) v["contact_fraction"] = in.contact_fraction = value;
   if (want_energies_) {
     double ub = 0, ut = 0, um = 0;
     for (const auto& [name, e] : system.energy_parts()) {
@@ -213,7 +231,8 @@ std::string OrderParametersObserver::render_json() const {
   j += "  \"R_f\": " + json_value(Rf_) + ",\n  \"L0\": " + json_value(L0_) + ",\n";
   j += "  \"radius\": " + json_value(radius_) + ",\n  \"chirality_resolution\": " + std::to_string(resolution_) + ",\n";
   j += "  \"thresholds\": {\"disorder\": " + json_value(thresholds_.disorder) + ", \"chirality\": " +
-       json_value(thresholds_.chirality) + ", \"torsion\": " + json_value(thresholds_.torsion) + "},\n";
+       json_value(thresholds_.chirality) + ", \"torsion\": " + json_value(thresholds_.torsion) +
+       ", \"contact_fraction\": " + json_value(thresholds_.contact_fraction) + "},\n";
   j += "  \"observations\": " + std::to_string(rows_.size());
   if (!rows_.empty()) {
     const Row& r = rows_.back();

@@ -32,6 +32,8 @@ class OrderParametersObserver : public Observer {
   std::string csv_path_, json_path_;
   FlushClock clock_;
   int body_ = -1, sheet_ = -1;
+  int fraction_source_ = -1;  // the interaction reporting self_contact_fraction.<sheet>, or -1
+  std::string fraction_key_;
   std::string body_name_, sheet_name_;
   std::vector<int> chain_;  // global node indices in order along the filament
   bool closed_ = true;

@@ -19,7 +19,7 @@ void register_types(tendril::Registry& r) {
   s.boolean("compute.loops", "number of loops (arcs closed by one self-contact)").defaults(true);
   s.boolean("compute.energies", "U_b, U_t, U_m in units of E_f I_f / R_f (needs material.E or EI)").defaults(true);
   s.boolean("compute.phase", "phase from D, 1 - S, torsion and winding").defaults(true);
-  s.boolean("compute.contact_fraction", "sheet contact fraction Omega_c/Omega (needs sheet self-contact; not available yet)")
+  s.boolean("compute.contact_fraction", "sheet self-contact fraction Omega_c/Omega (from an interaction reporting self_contact_fraction.<sheet>)")
       .defaults(false);
   s.integer("chirality.resolution", "grid cells per tube radius for the overlap (error ~ 1/resolution^2)").defaults(std::int64_t(4)).at_least(1).at_most(32);
   s.real("loops.contact_gap", "-", "centrelines within 2 r (1 + gap) count as touching").defaults(0.05).non_negative();
@@ -31,6 +31,7 @@ void register_types(tendril::Registry& r) {
   s.real("R_f", "m", "effective filament radius (default L(0) / 2 pi of the reference configuration)").optional().positive();
   s.real("thresholds.disorder", "-", "phase: D below this is ordered (spiral)").defaults(0.2).non_negative();
   s.real("thresholds.chirality", "-", "phase: 1 - S above this is chiral (spiral)").defaults(0.05).non_negative();
+  s.real("thresholds.contact_fraction", "-", "phase: Omega_c/Omega above this is warped").defaults(0.0).non_negative();
   s.real("thresholds.torsion", "-", "phase: <theta_3^2> L^2 above this is warped (pi^2: half a turn of uniform twist)")
       .defaults(std::numbers::pi * std::numbers::pi).non_negative();
   s.string("file", "CSV file, relative to the run's output folder").defaults(std::string("order_parameters.csv"));

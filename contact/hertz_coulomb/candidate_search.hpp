@@ -66,6 +66,7 @@ class CandidateSearch {
   const SearchStats& stats() const { return stats_; }
   const CapsuleSet& capsules() const { return capsules_; }
   const SheetSet& sheets() const { return sheets_; }
+  const PairSelection& selection() const { return selection_; }
   double skin() const { return skin_; }
 
  private:

@@ -307,7 +307,7 @@ std::vector<std::pair<std::string, double>> HertzCoulomb::quantities(const State
     if (res[k].friction_evaluated) (res[k].friction.slipping ? slip : stick) += 1;
   }
   const auto& st = search_->stats();
-  return {{"contacts_filament_filament", active[0]},
+  std::vector<std::pair<std::string, double>> out = {{"contacts_filament_filament", active[0]},
           {"contacts_filament_sheet", active[1]},
           {"contacts_sheet_sheet", active[2]},
           {"stick", stick},
@@ -319,6 +319,20 @@ std::vector<std::pair<std::string, double>> HertzCoulomb::quantities(const State
           {"searches_filament_filament", double(st.type_searches[0])},
           {"searches_filament_sheet", double(st.type_searches[1])},
           {"searches_sheet_sheet", double(st.type_searches[2])}};
+  // The paper's Omega_c / Omega per sheet, named self_contact_fraction.<body> so analyses can
+  // find it; only where sheet self-contact is searched (elsewhere it is unknown, not zero).
+  if (search_->selection().sheet_sheet) {
+    CandidatePairs touching;
+    for (std::size_t k = 0; k < candidates_.size(); ++k)
+      if (candidates_[k].type == PairType::sheet_sheet && res[k].active) touching.push_back({candidates_[k].a, candidates_[k].b});
+    const std::vector<double> fraction =
+        self_contact_area_fraction(search_->sheets(), vertex_positions(s.x), touching, int(bodies_.size()));
+    std::vector<bool> is_sheet(bodies_.size(), false);
+    for (const auto& t : geometry_.triangles()) is_sheet[t.body] = true;
+    for (std::size_t b = 0; b < bodies_.size(); ++b)
+      if (is_sheet[b]) out.push_back({"self_contact_fraction." + bodies_[b].name, fraction[b]});
+  }
+  return out;
 }
 
 std::vector<ContactRecord> HertzCoulomb::contacts(const StateView& s) const {

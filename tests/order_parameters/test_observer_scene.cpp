@@ -14,48 +14,12 @@
 #include <string>
 #include <vector>
 
+#include "scene_run.hpp"
+
 namespace fs = std::filesystem;
+using namespace order_scene;
 
 namespace {
-
-struct Result {
-  int status = -1;
-  std::string out;
-};
-
-Result tendril(const std::string& args) {
-  const std::string cmd = "'" TENDRIL_EXE "' " + args + " 2>&1";
-  Result r;
-  FILE* p = popen(cmd.c_str(), "r");
-  char buf[4096];
-  for (std::size_t n; (n = fread(buf, 1, sizeof buf, p)) > 0;) r.out.append(buf, n);
-  const int w = pclose(p);
-  r.status = WIFEXITED(w) ? WEXITSTATUS(w) : -1;
-  return r;
-}
-
-// Columns by name; fields after `last_numeric` (the phase and its quoted reason) are skipped.
-using Table = std::vector<std::map<std::string, std::string>>;
-Table read_csv(const fs::path& p, const std::string& stop_at = "") {
-  std::ifstream in(p);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> head;
-  std::stringstream hs(line);
-  for (std::string c; std::getline(hs, c, ',');) head.push_back(c);
-  Table t;
-  while (std::getline(in, line)) {
-    std::map<std::string, std::string> row;
-    std::stringstream ls(line);
-    std::string c;
-    for (std::size_t i = 0; i < head.size() && std::getline(ls, c, ','); ++i) {
-      row[head[i]] = c;
-      if (head[i] == stop_at) break;
-    }
-    t.push_back(row);
-  }
-  return t;
-}
 
 std::string scene(const std::string& observer) {
   return R"(bodies:
@@ -139,7 +103,7 @@ TEST_F(OrderParametersScene, RingBeforeContactAndEnergiesFromTheSystem) {
   EXPECT_NE(json.find("\"phase_reason\": \"no self-contact"), std::string::npos) << json;
 }
 
-TEST_F(OrderParametersScene, RefusesTheContactFractionAtCheck) {
+TEST_F(OrderParametersScene, RefusesTheContactFractionWithoutASheetAtCheck) {
   const std::string path = write(scene("  - {type: order_parameters, material: {E: 1.0e9}, compute: {contact_fraction: true}}"));
   const Result r = tendril("check " + path);
   EXPECT_EQ(r.status, 2) << r.out;
