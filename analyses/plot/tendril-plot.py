@@ -5,8 +5,9 @@
                         analytic references of `tendril reference` (eq. 1, eq. 2, folded
                         relation, first contact l*)
   order_parameters.png  D, 1 - S, <theta_3^2> L^2, winding, self-contacts and loops, phase
-  snapshot.png          the last saved shape (vtk/*.pvd): filament as a thick line, sheets
-                        translucent (matplotlib 3D axes, so it renders without a display)
+  snapshot.png          the last saved shape (vtk/*.pvd): filament as a tube, sheets
+                        translucent, rendered by VTK (tendril-snapshot, under xvfb-run when
+                        there is no display); matplotlib's 3D axes when VTK cannot render
 
 Reads OUTDIR/order_parameters.csv and order_parameters.json (the order_parameters observer)
 and OUTDIR/vtk/*.pvd when present. Writes OUTDIR/plots/ (or --out). With --dump it also
@@ -19,6 +20,7 @@ import csv
 import json
 import math
 import os
+import shutil
 import struct
 import subprocess
 import sys
@@ -204,6 +206,27 @@ def last_datasets(vtk_dir):
     return out
 
 
+def vtk_snapshot(here, vtus, path, radius):
+    """The snapshot by VTK (tendril-snapshot); returns None on success, else why not."""
+    script = os.path.join(here, "tendril-snapshot")
+    if not os.path.isfile(script):
+        script = os.path.join(here, "tendril-snapshot.py")
+    cmd = [sys.executable, script, "--out", path] + (["--tube-radius", repr(radius)] if radius else []) + vtus
+    if not os.environ.get("DISPLAY"):
+        xvfb = shutil.which("xvfb-run")
+        if not xvfb:
+            return "no display and no xvfb-run (Debian's xvfb)"
+        cmd = [xvfb, "-a", "-s", "-screen 0 1280x1024x24"] + cmd
+    try:
+        p = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
+    except (OSError, subprocess.TimeoutExpired) as e:
+        return str(e)
+    if p.returncode != 0 or "snapshot: VTK" not in p.stdout:
+        lines = (p.stderr or p.stdout).strip().splitlines()
+        return lines[-1] if lines else "exit status %d" % p.returncode
+    return None
+
+
 def plot_snapshot(vtk_dir, path):
     from mpl_toolkits.mplot3d.art3d import Poly3DCollection  # noqa: F401 (registers 3D axes)
     fig = plt.figure(figsize=(6, 6))
@@ -278,8 +301,14 @@ def main(argv):
     written = ["energies.png", "order_parameters.png"]
     vtk_dir = os.path.join(args.outdir, "vtk")
     if not args.no_snapshot and os.path.isdir(vtk_dir):
-        if plot_snapshot(vtk_dir, os.path.join(out, "snapshot.png")):
-            written.append("snapshot.png")
+        path = os.path.join(out, "snapshot.png")
+        vtus = [vtu for _, vtu in last_datasets(vtk_dir)]
+        why_not = vtk_snapshot(here, vtus, path, meta.get("radius")) if vtus else "no datasets"
+        if why_not is None:
+            written.append("snapshot.png (VTK)")
+        elif vtus and plot_snapshot(vtk_dir, path):
+            print("tendril plot: snapshot drawn with matplotlib; VTK could not render it: " + why_not, file=sys.stderr)
+            written.append("snapshot.png (matplotlib)")
     if args.dump:
         dump.write(os.path.join(out, "plotted.csv"))
         with open(os.path.join(out, "reference.csv.tmp"), "w") as f:

@@ -63,11 +63,21 @@ def main(tendril):
         p = subprocess.run([tendril, "plot", out, "--dump"], capture_output=True, text=True)
         check(p.returncode == 0, "plot failed: " + p.stderr)
         plots = os.path.join(out, "plots")
+        # scripts/install-deps installs python3-vtk9 and xvfb, so the snapshot is VTK's.
+        check("snapshot.png (VTK)" in p.stdout, "the snapshot was not rendered by VTK: " + p.stdout + p.stderr)
         for name in ("energies.png", "order_parameters.png", "snapshot.png"):
             path = os.path.join(plots, name)
             size = png_size(path) if os.path.isfile(path) else None
             check(size is not None and size[0] > 100 and size[1] > 100, name + ": not a PNG image of some size")
             check(os.path.isfile(path) and os.path.getsize(path) > 5000, name + ": (nearly) empty")
+
+        # The filament is in the picture: a tube in its orange over a visible part of the image.
+        snap = os.path.join(plots, "snapshot.png")
+        if os.path.isfile(snap):
+            import matplotlib.image
+            img = matplotlib.image.imread(snap)
+            orange = ((img[:, :, 0] > img[:, :, 1] + 0.2) & (img[:, :, 0] > img[:, :, 2] + 0.3)).mean()
+            check(orange > 0.005, "snapshot: the filament covers %.4f of the picture" % orange)
 
         # Every plotted simulation point is a CSV value, and every CSV value in range is plotted.
         data = rows(os.path.join(out, "order_parameters.csv"))
