@@ -226,6 +226,20 @@ void OrderParametersObserver::end(const Run& run, bool) {
   flush(true);
 }
 
+std::vector<SummaryItem> OrderParametersObserver::summary_items() const {
+  std::vector<SummaryItem> items;
+  if (rows_.empty()) return items;
+  const Row& r = rows_.back();
+  items.push_back({"step", double(r.step)});
+  items.push_back({"time", r.time});
+  for (std::size_t c = 0; c < columns_.size(); ++c) items.push_back({columns_[c], r.values[c]});
+  if (want_phase_) {
+    items.push_back({"phase", 0, r.phase.name, true});
+    items.push_back({"phase_reason", 0, r.phase.reason, true});
+  }
+  return items;
+}
+
 std::string OrderParametersObserver::render_json() const {
   std::string j = "{\n  \"body\": " + json_text(body_name_) + ",\n";
   j += "  \"R_f\": " + json_value(Rf_) + ",\n  \"L0\": " + json_value(L0_) + ",\n";

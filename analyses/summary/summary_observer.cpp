@@ -143,6 +143,22 @@ std::string SummaryObserver::render(const Run& run, Status status) const {
   }
   j += model.interactions().empty() ? "]\n  },\n" : "\n    ]\n  },\n";
 
+  // What other observers report (e.g. the last order parameters and the phase), by name.
+  j += "  " + key("observers") + "{";
+  bool any = false;
+  for (const auto& [name, observer] : run.observers()) {
+    if (observer == this) continue;
+    const std::vector<SummaryItem> items = observer->summary_items();
+    if (items.empty()) continue;
+    j += std::string(any ? "," : "") + "\n    " + key(name) + "{";
+    for (std::size_t k = 0; k < items.size(); ++k)
+      j += std::string(k ? ", " : "") + key(items[k].key) +
+           (items[k].is_text ? json_string(items[k].text) : json_number(items[k].number));
+    j += "}";
+    any = true;
+  }
+  j += any ? "\n  },\n" : "},\n";
+
   j += "  " + key("solver") + "{" + key("backend") + json_string(LinearSolver::backend_description()) + "}\n";
   j += "}\n";
   return j;

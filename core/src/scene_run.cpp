@@ -47,6 +47,11 @@ class RunImpl final : public Run {
   const std::string& scene_file() const override { return scene_.file; }
   std::vector<std::string> loaded_plugins() const override { return plugins_.loaded(); }
   bool stop_requested() const override { return g_signal != 0; }
+  std::vector<std::pair<std::string, const Observer*>> observers() const override {
+    std::vector<std::pair<std::string, const Observer*>> out;
+    for (const auto& o : scene_.observers) out.push_back({o.name, o.observer.get()});
+    return out;
+  }
 
   void step_accepted(const StepInfo& info) override {
     last_ = info;
@@ -74,23 +79,29 @@ class RunImpl final : public Run {
     for (auto& o : scene_.observers) o.observer->begin(*this);
   }
 
-  // Delivers the last state to observers that skipped it (every: N), then ends them.
+  // Delivers the last state to observers that skipped it (every: N), then ends them: all see
+  // the last state before any ends, so a summary gathers every observer's final values.
   void end(bool success, bool rethrow) {
     clear_progress();
-    for (std::size_t i = 0; i < scene_.observers.size(); ++i) {
-      auto& o = scene_.observers[i];
+    std::vector<bool> failed(scene_.observers.size(), false);
+    auto guarded = [&](std::size_t i, auto&& call) {
       try {
-        if (have_last_ && last_observed_[i] != last_.step) {
-          StepInfo f = last_;
-          f.final = true;
-          o.observer->observe(*this, f);
-        }
-        o.observer->end(*this, success);
+        call(*scene_.observers[i].observer);
       } catch (const std::exception& e) {
-        std::cerr << "observer '" << o.name << "' failed to finish: " << e.what() << std::endl;
+        failed[i] = true;
+        std::cerr << "observer '" << scene_.observers[i].name << "' failed to finish: " << e.what() << std::endl;
         if (rethrow) throw;  // a failed run keeps its own error
       }
-    }
+    };
+    for (std::size_t i = 0; i < scene_.observers.size(); ++i)
+      if (have_last_ && last_observed_[i] != last_.step)
+        guarded(i, [&](Observer& o) {
+          StepInfo f = last_;
+          f.final = true;
+          o.observe(*this, f);
+        });
+    for (std::size_t i = 0; i < scene_.observers.size(); ++i)
+      if (!failed[i]) guarded(i, [&](Observer& o) { o.end(*this, success); });
   }
 
   double elapsed() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }

@@ -4,4 +4,4 @@ tendril_add_test(test_order_parameters SOURCES test_turning_and_winding.cpp test
   test_observer_scene.cpp test_contact_fraction_scene.cpp LIBRARIES tendril_order_parameter_math)
 target_compile_definitions(test_order_parameters PRIVATE TENDRIL_EXE="$<TARGET_FILE:tendril>")
 add_dependencies(test_order_parameters tendril tendril_order_parameters tendril_reissner_beam tendril_static
-  tendril_rigid_cavity tendril_energy tendril_hertz_coulomb tendril_loop_shell tendril_quantities)
+  tendril_rigid_cavity tendril_energy tendril_hertz_coulomb tendril_loop_shell tendril_quantities tendril_summary)

@@ -65,7 +65,10 @@ class OrderParametersScene : public ::testing::Test {
 }  // namespace
 
 TEST_F(OrderParametersScene, RingBeforeContactAndEnergiesFromTheSystem) {
-  const std::string path = write(scene("  - {type: order_parameters, every: 5, material: {E: 1.0e9, nu: 0.3333333333}}"));
+  // The summary comes first and the order parameters skip steps (every: 7), so the summary
+  // holds their final values only if every observer sees the last state before any ends.
+  const std::string path = write(scene("  - {type: summary}\n"
+                                       "  - {type: order_parameters, every: 7, material: {E: 1.0e9, nu: 0.3333333333}}"));
   const Result r = tendril("run " + path + " --out " + (dir_ / "out").string() + " --quiet");
   ASSERT_EQ(r.status, 0) << r.out;
   const Table op = read_csv(dir_ / "out" / "order_parameters.csv", "phase");
@@ -101,6 +104,21 @@ TEST_F(OrderParametersScene, RingBeforeContactAndEnergiesFromTheSystem) {
   const std::string json((std::istreambuf_iterator<char>(js)), std::istreambuf_iterator<char>());
   EXPECT_NE(json.find("\"phase\": \"ring\""), std::string::npos) << json;
   EXPECT_NE(json.find("\"phase_reason\": \"no self-contact"), std::string::npos) << json;
+
+  // summary.json carries the last observation under observers.order_parameters.
+  std::ifstream ss(dir_ / "out" / "summary.json");
+  const std::string summary((std::istreambuf_iterator<char>(ss)), std::istreambuf_iterator<char>());
+  const std::size_t at = summary.find("\"order_parameters\": {\"step\": ");
+  ASSERT_NE(at, std::string::npos) << summary;
+  const std::string entry = summary.substr(at, summary.find('}', at) - at);
+  auto number = [&](const std::string& k) {
+    const std::size_t p = entry.find("\"" + k + "\": ");
+    return p == std::string::npos ? std::nan("") : std::stod(entry.substr(p + k.size() + 4));
+  };
+  EXPECT_EQ(number("step"), std::stod(op.back().at("step"))) << entry;
+  EXPECT_EQ(number("l"), l_last) << entry;
+  EXPECT_EQ(number("chirality"), std::stod(op.back().at("chirality"))) << entry;
+  EXPECT_NE(entry.find("\"phase\": \"ring\""), std::string::npos) << entry;
 }
 
 TEST_F(OrderParametersScene, RefusesTheContactFractionWithoutASheetAtCheck) {

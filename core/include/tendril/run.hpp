@@ -52,6 +52,15 @@ struct RunStats {
 
 class Observer;
 
+// One number or text an observer reports for the run's summary (summary.json), e.g. the last
+// order parameters and the phase.
+struct SummaryItem {
+  std::string key;
+  double number = 0;
+  std::string text;
+  bool is_text = false;
+};
+
 class Run {
  public:
   virtual ~Run() = default;
@@ -73,6 +82,8 @@ class Run {
   // True once the user asked the run to stop (SIGINT/SIGTERM) or a wall-clock limit passed;
   // integrators check it between steps and return normally with stats().stop_reason set.
   virtual bool stop_requested() const { return false; }
+  // The scene's observers by name, for observers that gather what others report (summary).
+  virtual std::vector<std::pair<std::string, const Observer*>> observers() const { return {}; }
   // Observers see a const Run, yet the time they spend writing belongs to the run's "output"
   // phase: the run hands them its timers, which it names when it is made.
   Timers& output_timers() const { return *output_timers_; }
@@ -100,6 +111,8 @@ class Observer {
   // Called once at the end, also after a failed run (so what was written stays readable).
   // `success`: the run finished; run.stats().outcome says how it ended otherwise.
   virtual void end(const Run&, bool success) { (void)success; }
+  // What this observer contributes to the run's summary (its latest values); none by default.
+  virtual std::vector<SummaryItem> summary_items() const { return {}; }
 };
 
 struct IntegratorArgs {
