@@ -64,6 +64,10 @@ inline int loop_count(const std::vector<Point>& points, double contact_distance,
   return self_contact(points, contact_distance, min_arc).loops;
 }
 
+// The smallest distance between segments of a closed centreline that lie more than an eighth of
+// its length apart along it (from their nearest ends): first self-contact when it reaches 2r.
+double far_distance(const std::vector<Point>& points);
+
 // Torsional order <theta_3^2> L^2 = L int theta_3^2 ds of a chain of nodes with triads
 // (unit quaternions w, x, y, z, director d1 = tangent), relative to reference triads: per
 // segment theta_3 = (twist angle of q_a^-1 q_b - that of Q_a^-1 Q_b) / length, the twist

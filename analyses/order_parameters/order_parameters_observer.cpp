@@ -100,12 +100,14 @@ OrderParametersObserver::OrderParametersObserver(const ObserverArgs& args)
   want_torsion_ = p.boolean("compute.torsion");
   want_winding_ = p.boolean("compute.winding");
   want_loops_ = p.boolean("compute.loops");
+  want_far_ = p.boolean("compute.far_distance");
   want_energies_ = p.boolean("compute.energies");
   want_phase_ = p.boolean("compute.phase");
   if (want_phase_ && !(want_D_ && want_chirality_ && want_torsion_ && want_winding_))
     throw InputError(p.where("compute.phase"),
                      "the phase needs compute.turning_disorder, chirality, torsion and winding; set compute.phase: false");
   resolution_ = int(p.integer("chirality.resolution"));
+  chirality_every_ = int(p.integer("chirality.every"));
   contact_gap_ = p.real("loops.contact_gap");
   thresholds_.disorder = p.real("thresholds.disorder");
   thresholds_.chirality = p.real("thresholds.chirality");
@@ -117,9 +119,10 @@ OrderParametersObserver::OrderParametersObserver(const ObserverArgs& args)
   bool closed = true;
   chain_ = walk_chain(b.element->output(view).cells, b.first_node, b.num_nodes, closed, p.where("body"), body_name_);
   closed_ = closed;
-  if (!closed_ && (want_D_ || want_winding_ || want_loops_ || want_chirality_))
+  if (!closed_ && (want_D_ || want_winding_ || want_loops_ || want_chirality_ || want_far_))
     throw InputError(p.where("body"), "body '" + body_name_ +
-                                          "' is an open filament: turning disorder, winding, loops and chirality are "
+                                          "' is an open filament: turning disorder, winding, loops, far distance and "
+                                          "chirality are "
                                           "defined here for rings (set those compute.* keys false)");
   if (want_torsion_ && b.element->dofs_per_node() != 6)
     throw InputError(p.where("compute.torsion"), "body '" + body_name_ + "' has no nodal triads (3 DOFs per node)");
@@ -155,6 +158,7 @@ OrderParametersObserver::OrderParametersObserver(const ObserverArgs& args)
   if (want_torsion_) columns_.push_back("torsional_order");
   if (want_winding_) columns_.insert(columns_.end(), {"winding_number", "strands"});
   if (want_loops_ || want_phase_) columns_.insert(columns_.end(), {"self_contacts", "loops"});
+  if (want_far_) columns_.push_back("far_distance");
   if (fraction_source_ >= 0) columns_.push_back("contact_fraction");
   if (want_energies_) {
     columns_.insert(columns_.end(), {"bending", "torsion", "membrane"});
@@ -188,7 +192,12 @@ void OrderParametersObserver::observe(const Run& run, const StepInfo& info) {
     v["turning_disorder"] = in.D = d.D;
     v["turning_left"] = d.turning_left;
   }
-  if (want_chirality_) v["chirality"] = in.chirality = order::chirality(x, closed_, radius_, resolution_).value;
+  // The costly 1 - S on every chirality.every-th observation and the last; the phase in between
+  // uses the latest value.
+  if (want_chirality_ && (observations_ % chirality_every_ == 0 || info.final))
+    v["chirality"] = last_chirality_ = order::chirality(x, closed_, radius_, resolution_).value;
+  in.chirality = last_chirality_;
+  ++observations_;
   if (want_torsion_) v["torsional_order"] = in.torsion = order::torsional_order(x, q, Q, closed_);
   if (want_winding_) {
     v["winding_number"] = in.winding = order::winding_number(x);
@@ -199,6 +208,7 @@ void OrderParametersObserver::observe(const Run& run, const StepInfo& info) {
     v["self_contacts"] = in.contacts = sc.contacts;
     v["loops"] = sc.loops;
   }
+  if (want_far_) v["far_distance"] = order::far_distance(x);
   if (fraction_source_ >= 0)
     for (const auto& [name, value] : system.model().interactions()[fraction_source_].model->quantities(view))
       if (name == fraction_key_) v["contact_fraction"] = in.contact_fraction = value;

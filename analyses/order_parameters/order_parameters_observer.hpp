@@ -39,8 +39,10 @@ class OrderParametersObserver : public Observer {
   std::string body_name_, sheet_name_;
   std::vector<int> chain_;  // global node indices in order along the filament
   bool closed_ = true;
+  int chirality_every_ = 1, observations_ = 0;
+  double last_chirality_ = 0;
   bool want_D_ = true, want_chirality_ = true, want_torsion_ = true, want_winding_ = true, want_loops_ = true,
-       want_energies_ = true, want_phase_ = true;
+       want_energies_ = true, want_phase_ = true, want_far_ = true;
   int resolution_ = 4;
   double radius_ = 0;       // tube radius for the chirality and loops
   double contact_gap_ = 0;  // loops: centrelines within 2 r (1 + gap) touch
