@@ -52,6 +52,8 @@ foreach(group elements contact plugins integrators analyses)
   endforeach()
 endforeach()
 
+add_subdirectory(repro)
+
 if(TENDRIL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

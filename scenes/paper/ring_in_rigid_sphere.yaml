@@ -1,8 +1,9 @@
 # The paper's rigid frictionless sphere (epsilon -> 0): a ring filament grows as l = exp(lambda t)
 # inside a rigid spherical cavity of radius R = sigma r and buckles out of plane into the m = 2
 # saddle. Written in the paper's numbers; everything else follows from them. Without
-# self-contact (not yet available) the run is meaningful up to the first self-contact l*
-# (2.127 for r -> 0), so l_end stays below it by default.
+# self-contact (this template has no contact interaction between the filament's own parts) the
+# run is meaningful up to the first self-contact l* (2.127 for r -> 0), so l_end stays below it
+# by default. `tendril repro first_contact` runs it past l* to measure l* against sigma.
 #   tendril run scenes/paper/ring_in_rigid_sphere.yaml --set sigma=40 --set seed=3
 scene: {name: ring-in-rigid-sphere, description: "the paper's ring filament in a rigid frictionless sphere"}
 
@@ -47,6 +48,9 @@ integrator:
 
 observers:
   - {type: energy}                  # energy.csv: bending, torsion, axial, shear, wall
+  # order_parameters.csv every step (far_distance gives the first self-contact l*); the costly
+  # chirality 1 - S every 20th step and at the end.
+  - {type: order_parameters, material: {E: "${E_f}", nu: "${nu_f}"}, chirality: {every: 20}}
   - {type: vtk, every: 10}          # vtk/filament.pvd
   - {type: summary}                 # summary.json
 
