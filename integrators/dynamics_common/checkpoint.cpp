@@ -40,6 +40,7 @@ void write_checkpoint(const std::string& path, const Checkpoint& c, const Model&
   put(os, "a", c.state.a);
   for (std::size_t i = 0; i < c.state.history.size(); ++i) put(os, "history", c.state.history[i]);
   for (const auto& [k, v] : c.scalars) put(os, "scalar:" + k, {v});
+  for (const auto& [k, v] : c.vectors) put(os, "vector:" + k, v);
   os << "end\n";
   write_file_atomic(path, os.str());
 }
@@ -82,6 +83,10 @@ Checkpoint read_checkpoint(const std::string& path, const Model& model) {
     else if (word == "a") c.state.a = std::move(v);
     else if (word == "history") c.state.history.push_back(std::move(v));
     else if (word.rfind("scalar:", 0) == 0) c.scalars[word.substr(7)] = v.at(0);
+    else if (word.rfind("vector:", 0) == 0) {
+      if (v.size() != std::size_t(model.num_dofs())) throw fail("'" + word + "' does not have one value per DOF");
+      c.vectors[word.substr(7)] = std::move(v);
+    }
     else throw fail("unknown entry '" + word + "'");
   }
   if (!ended) throw fail("truncated (no 'end' line)");
@@ -112,6 +117,7 @@ Resumed resume_from_checkpoint(const std::string& path, const std::string& integ
   r.work_damping = get("work_damping");
   r.damping_mass = get("damping_mass");
   r.solver_ldlt = get("solver_ldlt", false) != 0.0;
+  if (auto it = cp.vectors.find("pseudo_acceleration"); it != cp.vectors.end()) r.pseudo_acceleration = it->second;
   return r;
 }
 

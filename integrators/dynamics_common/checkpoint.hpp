@@ -5,6 +5,7 @@
 // to the bit. Written atomically (tendril::write_file_atomic).
 #include <map>
 #include <string>
+#include <vector>
 
 #include <tendril/model.hpp>
 #include <tendril/system.hpp>
@@ -15,6 +16,7 @@ struct Checkpoint {
   std::string integrator;                 // "newmark" | "explicit"
   State state;
   std::map<std::string, double> scalars;  // h_next, steps, work_external, ...
+  std::map<std::string, std::vector<double>> vectors;  // the integrator's own arrays (pseudo-accelerations)
 };
 
 void write_checkpoint(const std::string& path, const Checkpoint& c, const Model& model);
@@ -28,6 +30,7 @@ struct Resumed {
   int steps = 0;
   double work_external = 0.0, work_damping = 0.0, damping_mass = 0.0;
   bool solver_ldlt = false;
+  std::vector<double> pseudo_acceleration;  // generalized-alpha's; empty if the checkpoint has none
 };
 // Restores the checkpoint's state into `sys` and returns the integrator's counters; throws
 // Error naming the file if it belongs to another integrator or lacks an entry.

@@ -10,6 +10,7 @@
 #include "checkpoint.hpp"
 #include "dynamics_run.hpp"
 #include "newmark_step.hpp"
+#include "rejection_log.hpp"
 
 namespace tendril::newmark {
 
@@ -40,6 +41,7 @@ void NewmarkIntegrator::run(Run& run) {
     work.damping = r.work_damping;
     damping_mass = r.damping_mass;
     if (r.solver_ldlt) sys.solver().set_kind(Factorization::LDLT);
+    if (s_.generalized_alpha()) stepper.set_pseudo_acceleration(r.pseudo_acceleration);  // empty: from a
     run.log("newmark: resumed from " + c.resume_from + " at t = " + format_number(model.state().t) + ", step " +
             std::to_string(accepted));
     sys.evaluate(true);
@@ -70,7 +72,8 @@ void NewmarkIntegrator::run(Run& run) {
   auto write_outputs = [&] {
     if (run.output_dir().empty()) return;
     if (c.write_checkpoint) {
-      dynamics::Checkpoint cp{"newmark", sys.save(), {}};
+      dynamics::Checkpoint cp{"newmark", sys.save(), {}, {}};
+      if (s_.generalized_alpha()) cp.vectors["pseudo_acceleration"] = stepper.pseudo_acceleration();
       cp.scalars = {{"h_next", h}, {"steps", double(accepted)}, {"work_external", work.external},
                     {"work_damping", work.damping}, {"damping_mass", damping_mass},
                     {"solver_ldlt", sys.solver().kind() == Factorization::LDLT ? 1.0 : 0.0}};
@@ -88,6 +91,7 @@ void NewmarkIntegrator::run(Run& run) {
   run.step_accepted(info);
 
   std::string last_failure;
+  dynamics::RejectionLog rejection_log;
   bool after_rejection = false;  // no growth right after a rejected attempt (Hairer & Wanner's rule)
   while (reason.empty()) {
     // Stretch a step by up to 10 % rather than leave a sliver before t_end: on a tiny step the
@@ -103,22 +107,32 @@ void NewmarkIntegrator::run(Run& run) {
     const bool too_inaccurate = r.converged && s_.adaptive && r.error > 1.0;
     if (!r.converged || too_inaccurate) {
       transaction.reject();
+      stepper.forget_factorization();  // newton: reuse: the retry starts from a fresh one
       ++stats.rejected_steps;
       after_rejection = true;
       last_failure = r.converged ? "local error " + format_number(r.error) + " x tolerance" : r.failure;
       h = r.converged ? h_try * std::clamp(0.9 * std::pow(r.error, -1.0 / 3.0), 0.2, 0.9) : 0.5 * h_try;
-      run.log("newmark: step " + std::to_string(accepted + 1) + " at t = " + format_number(model.state().t) + " (dt " +
-              format_number(h_try) + ") rejected: " + last_failure + "; retrying with dt " + format_number(h));
-      if (h < dt_min) {
+      rejection_log.log(run, "newmark: step " + std::to_string(accepted + 1) + " at t = " + format_number(model.state().t) +
+                                 " (dt " + format_number(h_try) + ") rejected: " + last_failure + "; retrying with dt " +
+                                 format_number(h));
+      // A step that no longer advances t, or whose h^2 (the accelerations' denominator)
+      // underflows, can only be rejected again: fail instead of retrying forever.
+      const double t = model.state().t;
+      if (h < dt_min || !(t + h > t) || !(h * h > 0)) {
         stats.stop_reason = "dt below dt_min";
         write_outputs();
-        throw Error("newmark: the time step fell below dt_min = " + format_number(dt_min) + " at t = " + format_number(model.state().t) +
-                    " after " + std::to_string(accepted) + " accepted steps; last failure: " + last_failure);
+        throw Error("newmark: the time step fell to " + format_number(h) +
+                    (h < dt_min ? ", below dt_min = " + format_number(dt_min) : std::string(", where t + dt no longer advances t or dt^2 underflows")) +
+                    ", at t = " + format_number(t) + " after " + std::to_string(accepted) + " accepted steps; last failure: " + last_failure);
       }
-      if (run.stop_requested()) break;  // a stop request ends a run of rejections too
+      if (run.stop_requested()) {  // a stop request ends a run of rejections too
+        reason = "stopped on request";
+        break;
+      }
       continue;
     }
     transaction.accept();
+    stepper.commit();
     ++accepted;
     const bool was_rejected = after_rejection;
     after_rejection = false;
@@ -128,7 +142,15 @@ void NewmarkIntegrator::run(Run& run) {
     // Next step: the error controller (local error ~ h^3) limited by the Newton effort.
     if (s_.adaptive) {
       double f = r.error > 0 ? 0.9 * std::pow(r.error, -1.0 / 3.0) : 2.0;
-      if (r.iterations > s_.desired_iterations) f = std::min(f, std::sqrt(double(s_.desired_iterations) / r.iterations));
+      if (s_.tangent != NewmarkSettings::Tangent::Reuse) {
+        if (r.iterations > s_.desired_iterations) f = std::min(f, std::sqrt(double(s_.desired_iterations) / r.iterations));
+      } else {
+        // Modified Newton converges linearly by design: its effort is the factorizations. A
+        // step that had to refresh twice does not grow; small growth keeps h (and with it
+        // the kept factorization, see NewmarkStep::needs_factorization).
+        if (r.factorizations > 1) f = std::min(f, 1.0);
+        if (f >= 1.0 && f <= 1.25 && h_try == h) f = 1.0;
+      }
       if (was_rejected) f = std::min(f, 1.0);
       h = std::clamp(h_try * std::clamp(f, 0.2, 2.0), dt_min, dt_max);
     } else {

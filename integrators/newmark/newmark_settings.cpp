@@ -7,14 +7,30 @@ namespace tendril::newmark {
 Schema newmark_schema() {
   Schema s;
   dynamics::add_common_schema(s);
-  s.real("beta", "-", "Newmark beta (1/4: constant average acceleration)").defaults(0.25).greater_than(0.0).at_most(0.5);
-  s.real("gamma", "-", "Newmark gamma (1/2: no numerical damping; > 1/2 damps high frequencies)")
-      .defaults(0.5)
+  s.real("beta", "-", "Newmark beta (default 1/4: constant average acceleration; with rho_infinity: from it)")
+      .optional()
+      .greater_than(0.0)
+      .at_most(0.5);
+  s.real("gamma", "-", "Newmark gamma (default 1/2: no numerical damping; > 1/2 damps high frequencies but is "
+                       "first order; with rho_infinity: from it)")
+      .optional()
       .at_least(0.5)
       .at_most(1.0);
-  s.string("newton", "full: factorize the effective tangent every iteration; modified: once per step")
-      .one_of({"full", "modified"})
+  s.real("rho_infinity", "-", "generalized-alpha (Chung & Hulbert 1993): the spectral radius at h omega -> "
+                              "infinity, 1 = constant average acceleration, 0 = high frequencies annihilated in "
+                              "one step; second order for every value; sets alpha_m, alpha_f, beta, gamma")
+      .optional()
+      .at_least(0.0)
+      .at_most(1.0);
+  s.string("newton", "full: factorize the effective tangent every iteration; modified: once per step; reuse: "
+                     "keep the factorization across iterations and steps, refreshed when the residual "
+                     "contracts by less than tangent_reuse.contraction per iteration, the step size changed "
+                     "by more than 20 % since it was made, or a step was rejected")
+      .one_of({"full", "modified", "reuse"})
       .defaults(std::string("full"));
+  s.real("tangent_reuse.contraction", "-", "with newton: reuse, factorize anew when |r_k| > this * |r_k-1|")
+      .defaults(0.5)
+      .greater_than(0.0);
   s.integer("max_iterations", "Newton iterations before the step is rejected").defaults(std::int64_t(12)).at_least(1);
   s.real("tolerance", "-", "converged when |residual| <= tolerance * max(|f_ext|, |g incl. reactions|, |inertia|)")
       .defaults(1e-8)
@@ -41,9 +57,30 @@ Schema newmark_schema() {
 NewmarkSettings read_settings(const Params& p) {
   NewmarkSettings s;
   s.common = dynamics::read_common(p);
-  s.beta = p.real("beta");
-  s.gamma = p.real("gamma");
-  s.modified_newton = p.string("newton") == "modified";
+  if (p.has("rho_infinity")) {
+    for (const char* k : {"beta", "gamma"})
+      if (p.has(k)) throw InputError(p.where(k), std::string(k) + " and rho_infinity both given: rho_infinity sets " + k);
+    // Chung & Hulbert (1993), eq. 25: second order, high-frequency dissipation maximal for
+    // the given spectral radius, low-frequency dissipation minimal.
+    const double r = p.real("rho_infinity");
+    s.rho_infinity = r;
+    s.alpha_m = (2 * r - 1) / (r + 1);
+    s.alpha_f = r / (r + 1);
+    s.gamma = 0.5 - s.alpha_m + s.alpha_f;
+    s.beta = 0.25 * (1 - s.alpha_m + s.alpha_f) * (1 - s.alpha_m + s.alpha_f);
+  } else {
+    s.beta = p.has("beta") ? p.real("beta") : 0.25;
+    s.gamma = p.has("gamma") ? p.real("gamma") : 0.5;
+  }
+  const std::string& newton = p.string("newton");
+  s.tangent = newton == "reuse" ? NewmarkSettings::Tangent::Reuse
+              : newton == "modified" ? NewmarkSettings::Tangent::Modified
+                                     : NewmarkSettings::Tangent::Full;
+  s.modified_newton = s.tangent == NewmarkSettings::Tangent::Modified;
+  s.reuse_contraction = p.real("tangent_reuse.contraction");
+  if (!(s.reuse_contraction < 1.0))
+    throw InputError(p.where("tangent_reuse.contraction"), "must be below 1: a residual that does not shrink "
+                                                           "would be accepted as progress");
   s.max_iterations = int(p.integer("max_iterations"));
   s.tolerance = p.real("tolerance");
   s.increment_tolerance = p.real("increment_tolerance");
@@ -56,7 +93,7 @@ NewmarkSettings read_settings(const Params& p) {
   if (s.tolerance == 0.0 && s.increment_tolerance == 0.0)
     throw InputError(p.where("tolerance"), "tolerance and increment_tolerance are both 0: Newton could never converge");
   if (s.adaptive && std::abs(s.beta - 1.0 / 6.0) < 1e-3)
-    throw InputError(p.where("beta"), "beta = 1/6 makes the local error estimate h^2 (beta - 1/6) da vanish; "
+    throw InputError(p.has("beta") ? p.where("beta") : p.origin(), "beta = 1/6 makes the local error estimate h^2 (beta - 1/6) da vanish; "
                                       "use adaptive: false");
   return s;
 }

@@ -1,6 +1,8 @@
 #pragma once
 // Parameters of the "newmark" integrator: the scheme (beta, gamma), Newton, step control,
 // plus everything dynamic runs share (integrators/dynamics_common/dynamics_settings.hpp).
+#include <optional>
+
 #include <tendril/params.hpp>
 
 #include "dynamics_settings.hpp"
@@ -10,7 +12,17 @@ namespace tendril::newmark {
 struct NewmarkSettings {
   dynamics::CommonSettings common;
   double beta = 0.25, gamma = 0.5;  // constant average acceleration
-  bool modified_newton = false;     // one factorization per step instead of per iteration
+  // Generalized-alpha (Chung & Hulbert 1993, in the form of Arnold & Bruls 2007): the Newmark
+  // relations act on pseudo-accelerations ah with (1 - alpha_m) ah1 + alpha_m ah0 =
+  // (1 - alpha_f) a1 + alpha_f a0. alpha_m == alpha_f: plain Newmark (ah = a).
+  double alpha_m = 0.0, alpha_f = 0.0;
+  std::optional<double> rho_infinity;  // spectral radius at h omega -> infinity, when given
+  bool generalized_alpha() const { return alpha_m != alpha_f; }
+  // full: factorize every iteration; modified: once per step; reuse: keep the factorization
+  // across iterations and steps until Newton contracts too slowly (newmark_step.cpp).
+  enum class Tangent { Full, Modified, Reuse } tangent = Tangent::Full;
+  bool modified_newton = false;     // Tangent::Modified
+  double reuse_contraction = 0.5;   // reuse: refactorize when |r_k| > this * |r_k-1|
   int max_iterations = 12;
   double tolerance = 1e-8;            // relative residual
   double increment_tolerance = 1e-12; // relative Newton correction

@@ -45,6 +45,17 @@ void NewmarkStep::begin(const State& s0, double h) {
   for (std::size_t i = 0; i < rn.size(); ++i) node_inertia[rn[i].node] = int(i);
   rot_.clear();
   node_rot_.assign(m.num_nodes(), -1);
+  if (s_.generalized_alpha() && ahat_.size() != s0.a.size()) {
+    // A fresh start: ah0 = a0 (Arnold & Bruls 2007), rotations in the material frame.
+    ahat_ = s0.a;
+    for (int n = 0; n < m.num_nodes(); ++n) {
+      if (m.node_dofs(n) != 6) continue;
+      const int d0 = m.node_first_dof(n) + 3;
+      const Eigen::Vector3d A = dynamics::rotation_matrix(s0.q.data() + 4 * n).transpose() * vec(s0.a.data() + d0);
+      for (int k = 0; k < 3; ++k) ahat_[d0 + k] = A[k];
+    }
+  }
+  ahat1_ = s_.generalized_alpha() ? ahat_ : std::vector<double>();
   for (int n = 0; n < m.num_nodes(); ++n) {
     if (m.node_dofs(n) != 6) continue;
     Rot r;
@@ -56,6 +67,8 @@ void NewmarkStep::begin(const State& s0, double h) {
     r.A0 = r.R0.transpose() * vec(s0.a.data() + r.dof0);
     r.W = r.W0;
     r.A = r.A0;
+    r.Ah0 = s_.generalized_alpha() ? vec(ahat_.data() + r.dof0) : r.A0;
+    r.Ah = r.Ah0;
     r.Theta.setZero();
     node_rot_[n] = int(rot_.size());
     rot_.push_back(r);
@@ -67,20 +80,29 @@ void NewmarkStep::update_kinematics() {
   State& st = sys_.model().state();
   const State& s0 = *s0_;
   const double h = h_, b = s_.beta, g = s_.gamma;
+  // Generalized-alpha: the Newmark relations give the pseudo-acceleration ah1, the
+  // acceleration follows from (1 - am) ah1 + am ah0 = (1 - af) a1 + af a0.
+  const bool ga = s_.generalized_alpha();
+  const double am = s_.alpha_m, af = s_.alpha_f;
   for (int n = 0; n < m.num_nodes(); ++n) {
     const int f = m.node_first_dof(n);
     for (int k = 0; k < 3; ++k) {
       const int d = f + k;
       const double du = st.x[3 * n + k] - s0.x[3 * n + k];
-      const double a = (du - h * s0.v[d] - h * h * (0.5 - b) * s0.a[d]) / (b * h * h);
-      st.a[d] = a;
-      st.v[d] = s0.v[d] + h * ((1 - g) * s0.a[d] + g * a);
+      const double ah0 = ga ? ahat_[d] : s0.a[d];
+      const double ah = (du - h * s0.v[d] - h * h * (0.5 - b) * ah0) / (b * h * h);
+      st.a[d] = ga ? ((1 - am) * ah + am * ah0 - af * s0.a[d]) / (1 - af) : ah;
+      st.v[d] = s0.v[d] + h * ((1 - g) * ah0 + g * ah);
+      if (ga) ahat1_[d] = ah;
     }
   }
   for (Rot& r : rot_) {
     r.Theta = dynamics::material_step_rotation(s0.q.data() + 4 * r.node, st.q.data() + 4 * r.node);
-    r.A = (r.Theta - h * r.W0 - h * h * (0.5 - b) * r.A0) / (b * h * h);
-    r.W = r.W0 + h * ((1 - g) * r.A0 + g * r.A);
+    r.Ah = (r.Theta - h * r.W0 - h * h * (0.5 - b) * r.Ah0) / (b * h * h);
+    r.A = ga ? Eigen::Vector3d(((1 - am) * r.Ah + am * r.Ah0 - af * r.A0) / (1 - af)) : r.Ah;
+    r.W = r.W0 + h * ((1 - g) * r.Ah0 + g * r.Ah);
+    if (ga)
+      for (int k = 0; k < 3; ++k) ahat1_[r.dof0 + k] = r.Ah[k];
     const Eigen::Matrix3d R = dynamics::rotation_matrix(st.q.data() + 4 * r.node);
     const Eigen::Vector3d w = R * r.W, al = R * r.A;
     for (int k = 0; k < 3; ++k) st.v[r.dof0 + k] = w[k], st.a[r.dof0 + k] = al[k];
@@ -140,7 +162,8 @@ bool NewmarkStep::factorize(std::string& why) {
     for (std::size_t i = 0; i < S.value.size(); ++i) S.value[i] += c_stiff_ * g / (b * h) * CK_.value[i];
   }
   // Inertia and mass-proportional damping: d a / d u = 1/(beta h^2), d v / d u = gamma/(beta h).
-  const double cm = 1.0 / (b * h * h) + c_mass_ * g / (b * h);
+  // Generalized-alpha: d a / d u = (1 - alpha_m) / ((1 - alpha_f) beta h^2).
+  const double cm = (1 - s_.alpha_m) / ((1 - s_.alpha_f) * b * h * h) + c_mass_ * g / (b * h);
   inertia_.add_translational(S, cm);
   if (S.full()) {
     add_exact_rotational_inertia(S, cm);
@@ -152,6 +175,7 @@ bool NewmarkStep::factorize(std::string& why) {
   }
   FactorResult f = sys_.factorize(S);
   ++run_.stats().factorizations;
+  factor_valid_ = f.ok, factor_pattern_ = K.pattern_id, factor_h_ = h;
   if (!f.ok && s_.indefinite_ldlt && sys_.solver().kind() == Factorization::Cholesky) {
     // Geometric stiffness (compression, non-equilibrium moments in the rotation chart) can
     // outweigh the inertia at large steps; Newton does not need a definite matrix. Continue
@@ -161,6 +185,7 @@ bool NewmarkStep::factorize(std::string& why) {
     sys_.solver().set_kind(Factorization::LDLT);
     f = sys_.factorize(S);
     ++run_.stats().factorizations;
+    factor_valid_ = f.ok;
   }
   if (!f.ok) why = "effective tangent not positive definite (column " + std::to_string(f.failed_column) + "): " + f.message;
   return f.ok;
@@ -198,6 +223,23 @@ double NewmarkStep::roundoff_floor() const {
   return 1e3 * std::numeric_limits<double>::epsilon() * std::sqrt(x2);
 }
 
+// newton: reuse is modified Newton with automatic refresh: the factorization of the effective
+// tangent is kept across iterations and steps (forces only are assembled) until one of
+//  - there is none, or the tangent's pattern changed (contact pairs came or went);
+//  - the step size differs by more than 20 % from the one it was made with (the inertia
+//    part 1/(beta h^2) M then differs by more than 44 %);
+//  - the residual contracted by less than tangent_reuse.contraction in the last iteration;
+//  - the step has taken desired_iterations iterations on it;
+// then a new one is made at the current iterate. A rejected step forgets it (the integrator
+// calls forget_factorization), so the retry starts from a fresh one.
+bool NewmarkStep::needs_factorization(int k, double r, double r_previous) const {
+  if (!factor_valid_ || sys_.tangent().pattern_id != factor_pattern_) return true;
+  if (std::abs(h_ - factor_h_) > 0.2 * factor_h_) return true;
+  if (k == 0) return false;
+  if (r > s_.reuse_contraction * r_previous) return true;
+  return k >= s_.desired_iterations;
+}
+
 StepResult NewmarkStep::solve(const State& s0, double h) {
   StepResult res;
   Model& m = sys_.model();
@@ -206,16 +248,17 @@ StepResult NewmarkStep::solve(const State& s0, double h) {
   const std::vector<double> f_ext0 = sys_.external_force();
   const std::vector<double> v0 = free_values(s0.v);
 
-  // --- predictor: a1 = a0 (u1 = u0 + h v0 + h^2/2 a0; Theta = h Omega0 + h^2/2 A0) ---
+  // --- predictor: ah1 = ah0 (u1 = u0 + h v0 + h^2/2 ah0; Theta = h Omega0 + h^2/2 Ah0; ah = a in Newmark) ---
   sys_.set_time(s0.t + h);
   m.state().dt = h;
   std::vector<double> dq(n, 0.0);
   for (int e = 0; e < n; ++e) {
     const int d = m.equation_dof(e);
-    if (d - m.node_first_dof(m.dof_node(d)) < 3) dq[e] = h * s0.v[d] + 0.5 * h * h * s0.a[d];
+    if (d - m.node_first_dof(m.dof_node(d)) < 3)
+      dq[e] = h * s0.v[d] + 0.5 * h * h * (s_.generalized_alpha() ? ahat_[d] : s0.a[d]);
   }
   for (const Rot& r : rot_) {
-    const Eigen::Vector3d theta = r.R0 * (h * r.W0 + 0.5 * h * h * r.A0);  // spatial: exp(R0 Th) R0 = R0 exp(Th)
+    const Eigen::Vector3d theta = r.R0 * (h * r.W0 + 0.5 * h * h * r.Ah0);  // spatial: exp(R0 Th) R0 = R0 exp(Th)
     for (int k = 0; k < 3; ++k) {
       const int e = m.equation(r.dof0 + k);
       if (e >= 0) dq[e] = theta[k];
@@ -226,11 +269,16 @@ StepResult NewmarkStep::solve(const State& s0, double h) {
 
   // --- Newton corrector ---
   std::vector<double> r, d;
-  double last_correction = 0.0;
+  double last_correction = 0.0, r_previous = 0.0;
+  using Tangent = NewmarkSettings::Tangent;
+  const bool reuse = s_.tangent == Tangent::Reuse;
   for (int k = 0;; ++k) {
     update_kinematics();
+    // Full Newton assembles the tangent in every iteration, modified Newton in the first;
+    // reuse only when it factorizes (decided below, after the residual) or for K_p.
+    const bool tangent_now = s_.tangent == Tangent::Full || k == 0 && (s_.tangent == Tangent::Modified || c_stiff_ > 0);
     try {
-      sys_.evaluate(!s_.modified_newton || k == 0);
+      sys_.evaluate(tangent_now);
     } catch (const Error& e) {
       res.failure = e.what();
       return res;
@@ -257,7 +305,21 @@ StepResult NewmarkStep::solve(const State& s0, double h) {
                     format_number(res.residual_norm) + ", force scale " + format_number(scale) + ")";
       return res;
     }
-    if ((!s_.modified_newton || k == 0) && n > 0 && !factorize(res.failure)) return res;
+    const bool refactorize = reuse ? needs_factorization(k, res.residual_norm, r_previous)
+                                   : s_.tangent == Tangent::Full || k == 0;
+    r_previous = res.residual_norm;
+    if (refactorize && n > 0) {
+      if (!tangent_now) {
+        try {
+          sys_.evaluate(true);
+        } catch (const Error& e) {
+          res.failure = e.what();
+          return res;
+        }
+      }
+      ++res.factorizations;
+      if (!factorize(res.failure)) return res;
+    }
     if (n > 0) sys_.solve(r, d);
     sys_.apply_increment(d);
     for (int e = 0; e < n; ++e) total[e] += d[e];
@@ -274,10 +336,13 @@ StepResult NewmarkStep::solve(const State& s0, double h) {
   double err2 = 0;
   int count = 0;
   const State& st = m.state();
+  // Generalized-alpha: on the pseudo-accelerations, which carry the positions' update.
+  const bool ga = s_.generalized_alpha();
   for (int e = 0; e < n; ++e) {
     const int dof = m.equation_dof(e);
     if (dof - m.node_first_dof(m.dof_node(dof)) < 3) {
-      const double x = c * (st.a[dof] - s0.a[dof]) / length_scale;
+      const double da = ga ? ahat1_[dof] - ahat_[dof] : st.a[dof] - s0.a[dof];
+      const double x = c * da / length_scale;
       err2 += x * x;
       ++count;
     }
@@ -285,7 +350,7 @@ StepResult NewmarkStep::solve(const State& s0, double h) {
   for (const Rot& rt : rot_) {
     int free = 0;
     for (int k = 0; k < 3; ++k) free += m.equation(rt.dof0 + k) >= 0;
-    if (free) err2 += c * c * (rt.A - rt.A0).squaredNorm() * free / 3.0, count += free;
+    if (free) err2 += c * c * (rt.Ah - rt.Ah0).squaredNorm() * free / 3.0, count += free;
   }
   const double err = count ? std::sqrt(err2 / count) : 0.0;
   res.error = err / s_.error_tolerance;
@@ -326,6 +391,7 @@ bool NewmarkStep::initial_acceleration(std::string& why) {
   if (n == 0) return true;
   const FactorResult f = sys_.factorize(M);
   ++run_.stats().factorizations;
+  factor_valid_ = false;  // the solver now holds M's factorization
   if (!f.ok) {
     why = "the mass matrix is not positive definite (column " + std::to_string(f.failed_column) + ")";
     return false;

@@ -9,6 +9,7 @@
 //   Theta = h Omega0 + h^2 ((1/2 - beta) A0 + beta A1),  Omega1 = Omega0 + h ((1 - gamma) A0 + gamma A1),
 // with the inertia moment R1 (J A1 + Omega1 x J Omega1). State stores spatial omega = R Omega
 // and alpha = R A (the kernel's convention for rotational velocities).
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,7 @@ namespace tendril::newmark {
 struct StepResult {
   bool converged = false;
   int iterations = 0;
+  int factorizations = 0;  // numeric factorizations of the effective tangent in this attempt
   double residual_norm = 0.0;
   double error = 0.0;  // local error estimate / tolerance (<= 1: acceptable)
   dynamics::Work work; // work of this step
@@ -46,11 +48,21 @@ class NewmarkStep {
   // False (and a = 0 kept) when the mass matrix is not positive definite.
   bool initial_acceleration(std::string& why);
 
+  // Generalized-alpha's pseudo-accelerations (per DOF; rotations: material A-hat), the step's
+  // trial values become the state's with commit() once the step is accepted. Empty: taken
+  // from the state's accelerations at the next step (a fresh start: ah0 = a0).
+  void commit() { ahat_ = ahat1_; }
+  const std::vector<double>& pseudo_acceleration() const { return ahat_; }
+  void set_pseudo_acceleration(std::vector<double> ah) { ahat_ = std::move(ah); }
+  // The kept factorization is no longer the effective tangent's (another matrix was factorized).
+  void forget_factorization() { factor_valid_ = false; }
+
  private:
   struct Rot {  // a 6-DOF node during the step
     int node = -1, dof0 = -1, inertia = -1;  // index into inertia.rotational_nodes() or -1
     Eigen::Matrix3d R0;
     Eigen::Vector3d W0, A0, W, A, Theta;     // material angular velocity/acceleration, step rotation
+    Eigen::Vector3d Ah0, Ah;                 // material pseudo-accelerations (generalized-alpha)
   };
   void begin(const State& s0, double h);
   void update_kinematics();
@@ -58,6 +70,8 @@ class NewmarkStep {
   void residual(std::vector<double>& r, double& scale);
   void damping_force(const std::vector<double>& v_free, bool end_of_step, std::vector<double>& f) const;
   bool factorize(std::string& why);
+  // newton: reuse: whether iteration k needs a new factorization (rule in newmark_step.cpp).
+  bool needs_factorization(int k, double r, double r_previous) const;
   // S += the exact linearization of the rotational inertia and mass-damping moments (full S).
   void add_exact_rotational_inertia(SparseMatrix& S, double cm) const;
   double roundoff_floor() const;  // size of a correction that only moves positions by round-off
@@ -74,6 +88,11 @@ class NewmarkStep {
   std::vector<Rot> rot_;
   SparseMatrix CK_;  // stiffness-proportional damping: the tangent at the step's predictor
   std::vector<int> node_rot_;  // node -> index into rot_, or -1
+  std::vector<double> ahat_, ahat1_;  // pseudo-accelerations at t_n and the step's trial
+  // The factorization the solver holds (newton: reuse): valid, its pattern and step size.
+  bool factor_valid_ = false;
+  std::uint64_t factor_pattern_ = 0;
+  double factor_h_ = 0.0;
 };
 
 }  // namespace tendril::newmark

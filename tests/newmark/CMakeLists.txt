@@ -8,3 +8,9 @@ foreach(t oscillator rotation stiff step_control gyroscopic)
     add_dependencies(newmark_${t}_test tendril_explicit)
   endif()
 endforeach()
+
+# The growth-to-contact measurement as a program (not a test): prints l*, steps, factorizations.
+add_executable(newmark_growth_measure growth_contact_main.cpp)
+target_link_libraries(newmark_growth_measure PRIVATE tendril_core)
+target_include_directories(newmark_growth_measure PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+add_dependencies(newmark_growth_measure tendril_newmark tendril_static tendril_reissner_beam tendril_rigid_cavity)
