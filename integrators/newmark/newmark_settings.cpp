@@ -4,6 +4,8 @@
 
 namespace tendril::newmark {
 
+constexpr double kDefaultRhoInfinity = 0.9;
+
 Schema newmark_schema() {
   Schema s;
   dynamics::add_common_schema(s);
@@ -18,7 +20,8 @@ Schema newmark_schema() {
       .at_most(1.0);
   s.real("rho_infinity", "-", "generalized-alpha (Chung & Hulbert 1993): the spectral radius at h omega -> "
                               "infinity, 1 = constant average acceleration, 0 = high frequencies annihilated in "
-                              "one step; second order for every value; sets alpha_m, alpha_f, beta, gamma")
+                              "one step; second order for every value; sets alpha_m, alpha_f, beta, gamma "
+                              "(default 0.9 unless beta or gamma is given)")
       .optional()
       .at_least(0.0)
       .at_most(1.0);
@@ -57,18 +60,20 @@ Schema newmark_schema() {
 NewmarkSettings read_settings(const Params& p) {
   NewmarkSettings s;
   s.common = dynamics::read_common(p);
-  if (p.has("rho_infinity")) {
-    for (const char* k : {"beta", "gamma"})
-      if (p.has(k)) throw InputError(p.where(k), std::string(k) + " and rho_infinity both given: rho_infinity sets " + k);
+  if (!p.has("beta") && !p.has("gamma")) {
     // Chung & Hulbert (1993), eq. 25: second order, high-frequency dissipation maximal for
-    // the given spectral radius, low-frequency dissipation minimal.
-    const double r = p.real("rho_infinity");
+    // the given spectral radius, low-frequency dissipation minimal. The default 0.9 damps
+    // the unresolved modes that CAA keeps ringing forever (docs/dynamics.md, "Step size").
+    const double r = p.has("rho_infinity") ? p.real("rho_infinity") : kDefaultRhoInfinity;
     s.rho_infinity = r;
     s.alpha_m = (2 * r - 1) / (r + 1);
     s.alpha_f = r / (r + 1);
     s.gamma = 0.5 - s.alpha_m + s.alpha_f;
     s.beta = 0.25 * (1 - s.alpha_m + s.alpha_f) * (1 - s.alpha_m + s.alpha_f);
   } else {
+    if (p.has("rho_infinity"))
+      throw InputError(p.where("rho_infinity"), std::string(p.has("beta") ? "beta" : "gamma") +
+                                                    " and rho_infinity both given: rho_infinity sets beta and gamma");
     s.beta = p.has("beta") ? p.real("beta") : 0.25;
     s.gamma = p.has("gamma") ? p.real("gamma") : 0.5;
   }

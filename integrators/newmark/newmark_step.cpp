@@ -229,15 +229,17 @@ double NewmarkStep::roundoff_floor() const {
 //  - the step size differs by more than 20 % from the one it was made with (the inertia
 //    part 1/(beta h^2) M then differs by more than 44 %);
 //  - the residual contracted by less than tangent_reuse.contraction in the last iteration;
-//  - the step has taken desired_iterations iterations on it;
+//  - the step has taken desired_iterations iterations and, at the observed rate, two more
+//    would not reach the tolerance (the static integrator's tangent: reuse rule);
 // then a new one is made at the current iterate. A rejected step forgets it (the integrator
 // calls forget_factorization), so the retry starts from a fresh one.
-bool NewmarkStep::needs_factorization(int k, double r, double r_previous) const {
+bool NewmarkStep::needs_factorization(int k, double r, double r_previous, double target) const {
   if (!factor_valid_ || sys_.tangent().pattern_id != factor_pattern_) return true;
   if (std::abs(h_ - factor_h_) > 0.2 * factor_h_) return true;
   if (k == 0) return false;
-  if (r > s_.reuse_contraction * r_previous) return true;
-  return k >= s_.desired_iterations;
+  const double rate = r / r_previous;
+  if (rate > s_.reuse_contraction) return true;
+  return k >= s_.desired_iterations && r * rate * rate > target;
 }
 
 StepResult NewmarkStep::solve(const State& s0, double h) {
@@ -305,7 +307,7 @@ StepResult NewmarkStep::solve(const State& s0, double h) {
                     format_number(res.residual_norm) + ", force scale " + format_number(scale) + ")";
       return res;
     }
-    const bool refactorize = reuse ? needs_factorization(k, res.residual_norm, r_previous)
+    const bool refactorize = reuse ? needs_factorization(k, res.residual_norm, r_previous, s_.tolerance * scale)
                                    : s_.tangent == Tangent::Full || k == 0;
     r_previous = res.residual_norm;
     if (refactorize && n > 0) {
@@ -399,6 +401,7 @@ bool NewmarkStep::initial_acceleration(std::string& why) {
   std::vector<double> a;
   sys_.solve(r, a);
   for (int e = 0; e < n; ++e) m.state().a[m.equation_dof(e)] = a[e];
+  ahat_.clear();  // generalized-alpha starts from ah0 = a0 (begin() takes it from the state)
   return true;
 }
 

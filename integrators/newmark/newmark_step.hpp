@@ -71,7 +71,7 @@ class NewmarkStep {
   void damping_force(const std::vector<double>& v_free, bool end_of_step, std::vector<double>& f) const;
   bool factorize(std::string& why);
   // newton: reuse: whether iteration k needs a new factorization (rule in newmark_step.cpp).
-  bool needs_factorization(int k, double r, double r_previous) const;
+  bool needs_factorization(int k, double r, double r_previous, double target) const;
   // S += the exact linearization of the rotational inertia and mass-damping moments (full S).
   void add_exact_rotational_inertia(SparseMatrix& S, double cm) const;
   double roundoff_floor() const;  // size of a correction that only moves positions by round-off

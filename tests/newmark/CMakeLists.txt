@@ -1,6 +1,6 @@
 # Newmark integrator tests (and, through newmark and explicit, their shared library
 # integrators/dynamics_common): closed forms and measured rates, run through the kernel.
-foreach(t oscillator rotation stiff step_control gyroscopic)
+foreach(t oscillator rotation stiff step_control gyroscopic generalized_alpha)
   tendril_add_test(newmark_${t}_test SOURCES ${t}_test.cpp LIBRARIES Eigen3::Eigen)
   target_compile_definitions(newmark_${t}_test PRIVATE TENDRIL_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}/out")
   add_dependencies(newmark_${t}_test tendril_newmark tendril_truss tendril_reissner_beam tendril_dynamics)
@@ -14,3 +14,6 @@ add_executable(newmark_growth_measure growth_contact_main.cpp)
 target_link_libraries(newmark_growth_measure PRIVATE tendril_core)
 target_include_directories(newmark_growth_measure PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 add_dependencies(newmark_growth_measure tendril_newmark tendril_static tendril_reissner_beam tendril_rigid_cavity)
+
+tendril_add_test(newmark_growth_contact_test SOURCES growth_contact_test.cpp)
+add_dependencies(newmark_growth_contact_test tendril_newmark tendril_static tendril_reissner_beam tendril_rigid_cavity)

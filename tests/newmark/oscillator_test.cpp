@@ -43,7 +43,7 @@ std::vector<Sample> run(const std::string& integrator, const std::string& dir) {
 TEST(NewmarkOscillator, AverageAccelerationConservesEnergyToRoundoff) {
   // Two periods at 20 steps per period: far from resolved (phase error ~ 2 %), yet the
   // trapezoidal rule keeps E = (m v^2 + k u^2) / 2 of a linear system exactly.
-  const auto path = run("t_end: " + str(4 * pi) + ", dt: " + str(2 * pi / 20) + ", adaptive: false",
+  const auto path = run("t_end: " + str(4 * pi) + ", dt: " + str(2 * pi / 20) + ", adaptive: false, rho_infinity: 1",
                         "energy");
   ASSERT_GE(path.size(), 40u);
   const double E0 = 0.5 * v0 * v0;
@@ -56,7 +56,7 @@ TEST(NewmarkOscillator, AverageAccelerationConservesEnergyToRoundoff) {
 TEST(NewmarkOscillator, GlobalErrorIsSecondOrder) {
   std::vector<double> err;
   for (int per_period : {20, 40, 80, 160}) {
-    const auto path = run("t_end: " + str(4 * pi) + ", dt: " + str(2 * pi / per_period) + ", adaptive: false",
+    const auto path = run("t_end: " + str(4 * pi) + ", dt: " + str(2 * pi / per_period) + ", adaptive: false, rho_infinity: 1",
                           "rate");
     const auto& p = path.back();
     ASSERT_NEAR(p.t, 4 * pi, 1e-9);
@@ -127,7 +127,7 @@ TEST(NewmarkOscillator, DampingWorkAccountsForTheLostEnergy) {
     tendril::SceneOptions options;
     options.output_dir = dir;
     auto s = tendril::load_scene_text(
-        scene("t_end: " + str(10 * pi) + ", dt: " + str(2 * pi / 100) + ", adaptive: false, damping: {mass: 0.1}") +
+        scene("t_end: " + str(10 * pi) + ", dt: " + str(2 * pi / 100) + ", adaptive: false, rho_infinity: 1, damping: {mass: 0.1}") +
             "observers: [{type: dynamics}]\n",
         "oscillator.yaml", options, loader);
     tendril::run_scene(*s, loader, false);

@@ -48,7 +48,7 @@ TEST(NewmarkStiff, AverageAccelerationIsStableFarAboveTheExplicitLimit) {
   const double h_explicit = 2.0 / w_max;
   const double h = 100 * h_explicit;
   ASSERT_GT(w_max / w_min, 99.0);  // stiffness ratio 1e4: frequency ratio ~ 100
-  Scene s(scene("dt: " + tendril::format_double(h) + ", t_end: " + tendril::format_double(1000 * h) + ", adaptive: false"));
+  Scene s(scene("dt: " + tendril::format_double(h) + ", t_end: " + tendril::format_double(1000 * h) + ", adaptive: false, rho_infinity: 1"));
   double E0 = 0, first = 0, second = 0;
   s.run(test_dir("stiff"), [&](const tendril::Model& m, const tendril::StepInfo& info) {
     const double E = total_energy(m);
