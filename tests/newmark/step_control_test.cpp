@@ -1,6 +1,7 @@
 // Step control: rejected steps (local error, failed factorization, divergent Newton) restore
 // the state exactly, dt_min stops the run with a clear message, stop conditions, and a run
 // resumed from a checkpoint continues to the bit.
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <string>
@@ -75,6 +76,33 @@ TEST(NewmarkStepControl, DivergentNewtonIsRejectedAndDtMinStopsTheRun) {
   EXPECT_EQ(run.stats().rejected_steps, 4);  // 0.005, 0.0025, 0.00125, 0.000625 < dt_min
   EXPECT_EQ(run.stats().stop_reason, "dt below dt_min");
   EXPECT_EQ(s.model().state().t, 0.0);  // back at the last accepted state
+}
+
+TEST(NewmarkStepControl, ARunOfRejectionsLogsAtMostALinePerSecond) {
+  // The divergent-Newton run above: four rejections within milliseconds. The first is logged,
+  // the others fall within the same second and are only counted.
+  Scene s(rod("dt: 0.01, dt_min: 0.001, max_iterations: 1, tolerance: 1.0e-12, increment_tolerance: 0"));
+  tendril::dyntest::ProbeRun run(s.model(), test_dir("reject_log"), {});
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_THROW(s.scene->integrator->run(run), tendril::Error);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(run.stats().rejected_steps, 4);
+  int lines = 0;
+  for (const auto& l : run.log_lines) lines += l.find("rejected") != std::string::npos;
+  EXPECT_GE(lines, 1);
+  if (seconds < 1.0) EXPECT_EQ(lines, 1);
+}
+
+TEST(NewmarkStepControl, AStopRequestEndsARunOfRejections) {
+  // Every attempt is rejected; a stop requested (as SIGTERM does through the kernel) ends the
+  // run after the first rejection with the reason "stopped on request", not after all of them.
+  Scene s(rod("dt: 0.01, dt_min: 0.001, max_iterations: 1, tolerance: 1.0e-12, increment_tolerance: 0"));
+  tendril::dyntest::ProbeRun run(s.model(), test_dir("reject_stop"), {});
+  run.stop_after = 0;  // the initial state is recorded: a stop is requested from then on
+  EXPECT_NO_THROW(s.scene->integrator->run(run));
+  EXPECT_EQ(run.stats().rejected_steps, 1);
+  EXPECT_EQ(run.stats().stop_reason, "stopped on request");
+  EXPECT_EQ(s.model().state().t, 0.0);
 }
 
 // Two bars squeezed between fixed ends by growth l = 1.2 (the middle node's transverse
