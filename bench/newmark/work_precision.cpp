@@ -1,8 +1,8 @@
 // Work-precision study: a flexible pendulum (Reissner beam, pinned at one end, released
 // horizontally under gravity) swings through large rotations. Every run is compared with a
 // reference run at a much smaller fixed step; the error is the tip position at t_end
-// relative to the beam length. Rows: newmark at fixed dt (several), newmark adaptive
-// (several error tolerances), newmark with gamma = 0.6 (numerically damped), modified Newton,
+// relative to the beam length. Rows: newmark CAA (rho_infinity: 1) at fixed dt (several), newmark
+// CAA and generalized-alpha (rho_infinity: 0.9) adaptive (several error tolerances), newmark with gamma = 0.6 (numerically damped), modified Newton,
 // and the explicit scheme at its estimated stable step. Output: work_precision.csv.
 //
 //   bench_newmark_work_precision [output folder] [reference dt]
@@ -74,18 +74,20 @@ int main(int argc, char** argv) {
                  s.c_str(), r.wall, r.stats.steps, r.stats.rejected_steps, r.stats.factorizations, r.tip[0], r.tip[1]);
   };
   add("reference", "dt=" + tendril::format_double(h_ref),
-      "type: newmark, adaptive: false, tolerance: 1.0e-12, dt: " + tendril::format_double(h_ref));
+      "type: newmark, rho_infinity: 1, adaptive: false, tolerance: 1.0e-12, dt: " + tendril::format_double(h_ref));
   for (double dt : {1e-2, 5e-3, 2.5e-3, 1.25e-3, 6.25e-4, 3.125e-4})
-    add("newmark_fixed", "dt=" + tendril::format_double(dt), "type: newmark, adaptive: false, dt: " + tendril::format_double(dt));
+    add("newmark_fixed", "dt=" + tendril::format_double(dt), "type: newmark, rho_infinity: 1, adaptive: false, dt: " + tendril::format_double(dt));
   for (double tol : {1e-2, 1e-3, 1e-4, 1e-5, 1e-6})
     add("newmark_adaptive", "tol=" + tendril::format_double(tol),
-        "type: newmark, dt: 1.0e-3, dt_max: 0.05, error_tolerance: " + tendril::format_double(tol));
+        "type: newmark, rho_infinity: 1, dt: 1.0e-3, dt_max: 0.05, error_tolerance: " + tendril::format_double(tol));
+    add("newmark_genalpha0.9", "tol=" + tendril::format_double(tol),
+        "type: newmark, rho_infinity: 0.9, dt: 1.0e-3, dt_max: 0.05, error_tolerance: " + tendril::format_double(tol));
   for (double tol : {1e-3, 1e-4, 1e-5})
     add("newmark_gamma0.6", "tol=" + tendril::format_double(tol),
         "type: newmark, beta: 0.3025, gamma: 0.6, dt: 1.0e-3, dt_max: 0.05, error_tolerance: " + tendril::format_double(tol));
   for (double dt : {2.5e-3, 6.25e-4})
     add("newmark_modified", "dt=" + tendril::format_double(dt),
-        "type: newmark, newton: modified, max_iterations: 40, adaptive: false, dt: " + tendril::format_double(dt));
+        "type: newmark, rho_infinity: 1, newton: modified, max_iterations: 40, adaptive: false, dt: " + tendril::format_double(dt));
   add("explicit", "auto dt", "type: explicit");
 
   const Result& ref = rows.front();
