@@ -77,11 +77,12 @@ int main(int argc, char** argv) {
       "type: newmark, rho_infinity: 1, adaptive: false, tolerance: 1.0e-12, dt: " + tendril::format_double(h_ref));
   for (double dt : {1e-2, 5e-3, 2.5e-3, 1.25e-3, 6.25e-4, 3.125e-4})
     add("newmark_fixed", "dt=" + tendril::format_double(dt), "type: newmark, rho_infinity: 1, adaptive: false, dt: " + tendril::format_double(dt));
-  for (double tol : {1e-2, 1e-3, 1e-4, 1e-5, 1e-6})
+  for (double tol : {1e-2, 1e-3, 1e-4, 1e-5, 1e-6}) {
     add("newmark_adaptive", "tol=" + tendril::format_double(tol),
         "type: newmark, rho_infinity: 1, dt: 1.0e-3, dt_max: 0.05, error_tolerance: " + tendril::format_double(tol));
     add("newmark_genalpha0.9", "tol=" + tendril::format_double(tol),
         "type: newmark, rho_infinity: 0.9, dt: 1.0e-3, dt_max: 0.05, error_tolerance: " + tendril::format_double(tol));
+  }
   for (double tol : {1e-3, 1e-4, 1e-5})
     add("newmark_gamma0.6", "tol=" + tendril::format_double(tol),
         "type: newmark, beta: 0.3025, gamma: 0.6, dt: 1.0e-3, dt_max: 0.05, error_tolerance: " + tendril::format_double(tol));
