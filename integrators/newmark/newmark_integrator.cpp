@@ -73,7 +73,9 @@ void NewmarkIntegrator::run(Run& run) {
     if (run.output_dir().empty()) return;
     if (c.write_checkpoint) {
       dynamics::Checkpoint cp{"newmark", sys.save(), {}, {}};
-      if (s_.generalized_alpha()) cp.vectors["pseudo_acceleration"] = stepper.pseudo_acceleration();
+      // (None before the first step: a resumed run then starts from ah0 = a0, as this one would.)
+      if (s_.generalized_alpha() && !stepper.pseudo_acceleration().empty())
+        cp.vectors["pseudo_acceleration"] = stepper.pseudo_acceleration();
       cp.scalars = {{"h_next", h}, {"steps", double(accepted)}, {"work_external", work.external},
                     {"work_damping", work.damping}, {"damping_mass", damping_mass},
                     {"solver_ldlt", sys.solver().kind() == Factorization::LDLT ? 1.0 : 0.0}};

@@ -17,3 +17,9 @@ add_dependencies(newmark_growth_measure tendril_newmark tendril_static tendril_r
 
 tendril_add_test(newmark_growth_contact_test SOURCES growth_contact_test.cpp)
 add_dependencies(newmark_growth_contact_test tendril_newmark tendril_static tendril_reissner_beam tendril_rigid_cavity)
+
+# Through the command line (a separate process).
+tendril_add_test(newmark_cli_rejections_test SOURCES cli_rejections_test.cpp)
+target_compile_definitions(newmark_cli_rejections_test PRIVATE TENDRIL_EXE="$<TARGET_FILE:tendril>"
+                           TENDRIL_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}/out")
+add_dependencies(newmark_cli_rejections_test tendril tendril_newmark tendril_reissner_beam)
