@@ -31,6 +31,7 @@
 #include <cholmod.h>
 
 #include "tendril/error.hpp"
+#include "tendril/format.hpp"
 #include "umfpack_lu.hpp"
 
 namespace tendril {
@@ -42,6 +43,19 @@ namespace {
 // Relative to a_kk, so it is invariant under diagonal scaling of the unknowns (mixed units,
 // e.g. translations and rotations).
 constexpr double kRelativePivotTolerance = 1e-14;
+
+// The solve's relative residual |b - A x| / |b| above which x is refused after one step of
+// iterative refinement: a backward-stable solve of a regular system leaves about
+// eps * cond(A) (1e-6 at cond 1e10), one of a numerically singular system, whose x carries a
+// huge null-space part, about 1e-4 to 1.
+constexpr double kRefineResidual = 1e-10;
+constexpr double kRefuseResidual = 1e-6;
+
+double norm2(const double* v, std::size_t n) {
+  double s = 0.0;
+  for (std::size_t i = 0; i < n; ++i) s += v[i] * v[i];
+  return std::sqrt(s);
+}
 
 // CHOLMOD reports through FactorResult only: nothing is printed.
 void quiet_error_handler(int, const char*, int, const char*) {}
@@ -151,6 +165,11 @@ struct LinearSolver::Impl {
   mutable cholmod_dense* x_work = nullptr;
   mutable cholmod_dense* y_work = nullptr;
   mutable cholmod_dense* e_work = nullptr;
+  // The factorized matrix, for the residual check of every solve, and CHOLMOD's reciprocal
+  // condition estimate of the factor (for messages).
+  SparseMatrix factored;
+  double rcond = 0.0;
+  mutable std::vector<double> r_work, d_work;
 
   explicit Impl(Factorization k) : kind(k) {
     cholmod_start(&common);
@@ -316,20 +335,46 @@ struct LinearSolver::Impl {
     }
     factor_valid = true;
     last_failure.clear();
+    factored = A;
+    rcond = cholmod_rcond(factor, &common);
     return FactorResult{true, -1, negatives, ""};
+  }
+
+  // x = A^-1 b with the factor (x_work holds it afterwards).
+  void solve_once(const double* b, int n) const {
+    cholmod_dense rhs = view_vector(b, n);
+    auto* c = const_cast<cholmod_common*>(&common);
+    if (!cholmod_solve2(CHOLMOD_A, factor, &rhs, nullptr, &x_work, nullptr, &y_work, &e_work, c))
+      throw Error(std::string("LinearSolver::solve: CHOLMOD solve failed: ") + status_text(common.status));
   }
 
   void solve(const double* b, double* x, int n) const {
     if (!factor_valid)
       throw Error("LinearSolver::solve: no valid factorization (" + last_failure + ")");
     if (n == 0) return;
-    cholmod_dense rhs = view_vector(b, n);
-    auto* c = const_cast<cholmod_common*>(&common);
-    if (!cholmod_solve2(CHOLMOD_A, factor, &rhs, nullptr, &x_work, nullptr, &y_work, &e_work, c))
-      throw Error(std::string("LinearSolver::solve: CHOLMOD solve failed: ") +
-                  status_text(common.status));
-    // x_work is separate storage, so x may alias b.
-    std::memcpy(x, x_work->x, sizeof(double) * size_t(n));
+    const std::size_t N = std::size_t(n);
+    const double b_norm = norm2(b, N);
+    solve_once(b, n);
+    d_work.assign(static_cast<const double*>(x_work->x), static_cast<const double*>(x_work->x) + N);
+    // Residual check, with one step of iterative refinement when it is above round-off level.
+    r_work.resize(N);
+    auto residual = [&] {
+      factored.multiply(d_work.data(), r_work.data());
+      for (std::size_t i = 0; i < N; ++i) r_work[i] = b[i] - r_work[i];
+      return norm2(r_work.data(), N);
+    };
+    double r_norm = b_norm > 0.0 ? residual() : 0.0;
+    if (r_norm > kRefineResidual * b_norm) {
+      solve_once(r_work.data(), n);
+      const double* dx = static_cast<const double*>(x_work->x);
+      for (std::size_t i = 0; i < N; ++i) d_work[i] += dx[i];
+      r_norm = residual();
+    }
+    if (std::isfinite(b_norm) && !(r_norm <= kRefuseResidual * b_norm))
+      throw Error("LinearSolver::solve: the matrix is numerically singular: the solution leaves a relative residual " +
+                  format_number(b_norm > 0 ? r_norm / b_norm : r_norm) + " (reciprocal condition estimate " +
+                  format_number(rcond) + ")");
+    std::memcpy(x, d_work.data(), sizeof(double) * N);  // separate storage, so x may alias b
   }
 };
 

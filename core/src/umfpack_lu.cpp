@@ -10,6 +10,7 @@
 #include <umfpack.h>
 
 #include "tendril/error.hpp"
+#include "tendril/format.hpp"
 
 namespace tendril::detail {
 namespace {
@@ -17,6 +18,8 @@ namespace {
 // UMFPACK's reciprocal condition estimate is min |U_kk| / max |U_kk| of the scaled factor: below
 // this the pivots are round-off of each other and the solve would be mostly noise.
 constexpr double kSmallestRcond = 1e-14;
+// Relative residual |b - A x| / |b| above which a solution is refused.
+constexpr double kRefuseResidual = 1e-6;
 
 std::string status_text(int status) {
   switch (status) {
@@ -139,6 +142,7 @@ FactorResult UmfpackLu::factorize(const SparseMatrix& A) {
     free_numeric();
     return fail("numerically singular matrix: pivot ratio " + std::to_string(rcond) + " in LU");
   }
+  rcond_ = rcond;
   FactorResult r{true, -1, 0, ""};
   // The parity of the negative pivots is all an LU gives: 1 when det A < 0. For a symmetric
   // matrix that is the parity of its negative eigenvalues, which is what the arc-length
@@ -158,6 +162,17 @@ void UmfpackLu::solve(const double* b, double* x) const {
   umfpack_di_defaults(control);
   const int s = umfpack_di_solve(UMFPACK_A, Ap_.data(), Ai_.data(), Ax_.data(), x_work_.data(), b, numeric_, control, info);
   if (s != UMFPACK_OK) throw Error("LinearSolver::solve: UMFPACK solve failed: " + status_text(s));
+  // UMFPACK refines iteratively already; a residual still this large means the matrix is
+  // numerically singular (as in the Cholesky path, linear_solver.cpp).
+  double b_norm = 0.0, r_norm = 0.0;
+  r_work_.assign(b, b + n_);
+  for (int j = 0; j < n_; ++j)
+    for (int p = Ap_[j]; p < Ap_[j + 1]; ++p) r_work_[std::size_t(Ai_[p])] -= Ax_[std::size_t(p)] * x_work_[std::size_t(j)];
+  for (int i = 0; i < n_; ++i) b_norm += b[i] * b[i], r_norm += r_work_[std::size_t(i)] * r_work_[std::size_t(i)];
+  b_norm = std::sqrt(b_norm), r_norm = std::sqrt(r_norm);
+  if (std::isfinite(b_norm) && !(r_norm <= kRefuseResidual * b_norm))
+    throw Error("LinearSolver::solve: the matrix is numerically singular: the solution leaves a relative residual " +
+                format_number(b_norm > 0 ? r_norm / b_norm : r_norm) + " (LU pivot ratio " + format_number(rcond_) + ")");
   std::memcpy(x, x_work_.data(), sizeof(double) * std::size_t(n_));  // x may alias b
 }
 

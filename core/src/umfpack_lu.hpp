@@ -42,7 +42,8 @@ class UmfpackLu {
   SparseMatrix::Storage storage_ = SparseMatrix::Storage::Upper;
   std::vector<int> col_ptr_, row_;
   int analyses_ = 0;
-  mutable std::vector<double> x_work_;
+  double rcond_ = 0.0;  // UMFPACK's pivot ratio of the factor, for messages
+  mutable std::vector<double> x_work_, r_work_;
 };
 
 }  // namespace tendril::detail

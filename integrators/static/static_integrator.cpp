@@ -12,6 +12,7 @@
 #include "control_dof.hpp"
 #include "newton.hpp"
 #include "path_methods.hpp"
+#include "rigid_modes.hpp"
 #include "vector_ops.hpp"
 
 namespace tendril::statics {
@@ -31,6 +32,7 @@ struct StepSize {
       // Crisfield's rule: scale with sqrt(desired / actual iterations), within [1/2, 2].
       const double f = std::sqrt(double(desired_iterations) / std::max(iterations, 1));
       a = std::min(a * std::clamp(f, 0.5, 2.0), max);
+      if (!std::isfinite(a)) a = std::abs(h);  // growth never makes a finite increment infinite
     } else {
       a = std::min(2.0 * a, std::abs(nominal));  // recover the fixed size after a cut
     }
@@ -100,6 +102,27 @@ void StaticIntegrator::run(Run& run) {
   if (s_.method != Method::Load && !s_.rate_by_difference && !(norm(sys.external_force_rate()) > 0.0))
     throw Error(std::string("static: method ") + (s_.method == Method::ArcLength ? "arc_length" : "displacement") +
                 " needs loads that depend on t (give the loads a scale such as {type: linear, slope: 1})");
+  // A rigid motion nothing resists makes the tangent singular: refused before the first solve,
+  // with the motion named (a solve would fail, or return an arbitrary rigid part).
+  bool evaluated = false;
+  try {
+    sys.evaluate(true);
+    evaluated = true;
+  } catch (const Error&) {
+    // e.g. a non-finite force: Newton reports it below
+  }
+  if (evaluated) {
+    const std::vector<std::string> free = free_rigid_motions(sys);
+    if (!free.empty()) {
+      std::string list;
+      for (std::size_t i = 0; i < free.size(); ++i)
+        list += (i == 0 ? "" : i + 1 == free.size() ? " and " : ", ") + free[i];
+      stats.stop_reason = "free rigid motion";
+      throw Error("static: the stiffness matrix is singular: " + list + (free.size() == 1 ? " is" : " are") +
+                  " not constrained (no support, tie or interaction resists " + (free.size() == 1 ? "it" : "them") +
+                  "); fix with boundary conditions");
+    }
+  }
   LoadControl load;
   int initial_iterations = 0;
   {
@@ -144,6 +167,13 @@ void StaticIntegrator::run(Run& run) {
       run.log("static: arc length " + format_number(size.h) + ", load scale psi " + format_number(psi));
       break;
     }
+  }
+  // A non-finite increment (an arc length from a tangent displacement that overflowed) would be
+  // halved forever: inf / 2 is inf, and NaN passes no bound.
+  if (!std::isfinite(size.h)) {
+    stats.stop_reason = "increment not finite";
+    throw Error("static (" + std::string(method->name()) + "): the first increment is " + format_number(size.h) +
+                " (not finite): the loads are too large for the stiffness, or arc_length.initial / increment overflow");
   }
   size.nominal = size.h;
   size.min = s_.min_increment ? *s_.min_increment : 1e-6 * std::abs(size.h);
@@ -197,7 +227,13 @@ void StaticIntegrator::run(Run& run) {
       size.h = 0.5 * h;  // half of what was tried (h may have been clipped to a target)
       run.log("static: step " + std::to_string(accepted + 1) + " (" + method->name() + ", increment " +
               format_number(h) + ") rejected: " + r.failure + "; retrying with " + format_number(size.h));
-      if (std::abs(size.h) < size.min) {
+      if (!std::isfinite(size.h)) {
+        stats.stop_reason = "increment not finite";
+        throw Error("static (" + std::string(method->name()) + "): the increment became " + format_number(size.h) +
+                    " (not finite) at t = " + format_number(model.state().t) + " after " + std::to_string(accepted) +
+                    " accepted steps; last failure: " + last_failure);
+      }
+      if (!(std::abs(size.h) >= size.min)) {
         stats.stop_reason = "increment below min_increment";
         throw Error("static (" + std::string(method->name()) + "): the increment fell below min_increment " +
                     format_number(size.min) + " at t = " + format_number(model.state().t) + " after " + std::to_string(accepted) +
