@@ -1,6 +1,9 @@
 #include "checkpoint.hpp"
 
+#include <algorithm>
 #include <charconv>
+#include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -113,6 +116,48 @@ Resumed resume_from_checkpoint(const std::string& path, const std::string& integ
   r.damping_mass = get("damping_mass");
   r.solver_ldlt = get("solver_ldlt", false) != 0.0;
   return r;
+}
+
+PeriodicCheckpoints::PeriodicCheckpoints(const std::string& output_dir, const std::string& checkpoint_file, bool enabled,
+                                         int every_steps, double every_minutes, int keep)
+    : dir_(output_dir), enabled_(enabled && !output_dir.empty() && (every_steps > 0 || every_minutes > 0)),
+      every_steps_(every_steps), keep_(std::max(keep, 1)), every_seconds_(60.0 * every_minutes),
+      last_(std::chrono::steady_clock::now()) {
+  const std::size_t dot = checkpoint_file.rfind('.');
+  stem_ = dot == std::string::npos || dot == 0 ? checkpoint_file : checkpoint_file.substr(0, dot);
+  ext_ = dot == std::string::npos || dot == 0 ? "" : checkpoint_file.substr(dot);
+}
+
+bool PeriodicCheckpoints::due(int steps) const {
+  if (!enabled_ || steps <= 0) return false;
+  if (every_steps_ > 0 && steps % every_steps_ == 0) return true;
+  return every_seconds_ > 0 &&
+         std::chrono::duration<double>(std::chrono::steady_clock::now() - last_).count() >= every_seconds_;
+}
+
+std::string PeriodicCheckpoints::path_for(int steps) const {
+  char digits[16];
+  std::snprintf(digits, sizeof digits, "%06d", steps);
+  return dir_ + "/" + stem_ + "." + digits + ext_;
+}
+
+void PeriodicCheckpoints::write(const Checkpoint& c, const Model& model, int steps) {
+  write_checkpoint(path_for(steps), c, model);
+  last_ = std::chrono::steady_clock::now();
+  // Keep the newest `keep`: by step number, over every <stem>.<digits><ext> in the folder.
+  std::vector<std::pair<long long, std::filesystem::path>> found;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(dir_, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.size() <= stem_.size() + 1 + ext_.size() || name.compare(0, stem_.size() + 1, stem_ + ".") != 0 ||
+        name.compare(name.size() - ext_.size(), ext_.size(), ext_) != 0)
+      continue;
+    const std::string mid = name.substr(stem_.size() + 1, name.size() - stem_.size() - 1 - ext_.size());
+    if (mid.empty() || mid.size() > 12 || mid.find_first_not_of("0123456789") != std::string::npos) continue;
+    found.emplace_back(std::stoll(mid), entry.path());
+  }
+  std::sort(found.begin(), found.end());
+  for (std::size_t i = 0; i + std::size_t(keep_) < found.size(); ++i) std::filesystem::remove(found[i].second, ec);
 }
 
 }  // namespace tendril::dynamics

@@ -3,6 +3,7 @@
 // contribution histories) plus the integrator's own scalars (next step size, counters,
 // accumulated work), as text with shortest round-trip doubles, so a resumed run continues
 // to the bit. Written atomically (tendril::write_file_atomic).
+#include <chrono>
 #include <map>
 #include <string>
 
@@ -32,5 +33,27 @@ struct Resumed {
 // Restores the checkpoint's state into `sys` and returns the integrator's counters; throws
 // Error naming the file if it belongs to another integrator or lacks an entry.
 Resumed resume_from_checkpoint(const std::string& path, const std::string& integrator, System& sys);
+
+// Checkpoints written while a run goes on, so a killed run (kill -9, a lost node) loses at
+// most the steps since the last one: every N accepted steps and/or every M minutes of wall
+// time, each as <stem>.<step><ext> next to checkpoint_file (checkpoint.000120.txt), written
+// atomically; only the newest `keep` of them stay, older ones (also an earlier run's) are
+// removed. Off without an output folder or with checkpoint: false.
+class PeriodicCheckpoints {
+ public:
+  PeriodicCheckpoints(const std::string& output_dir, const std::string& checkpoint_file, bool enabled, int every_steps,
+                      double every_minutes, int keep);
+  // After an accepted step: whether a checkpoint is due now.
+  bool due(int steps) const;
+  void write(const Checkpoint& c, const Model& model, int steps);
+  std::string path_for(int steps) const;
+
+ private:
+  std::string dir_, stem_, ext_;
+  bool enabled_;
+  int every_steps_, keep_;
+  double every_seconds_;
+  std::chrono::steady_clock::time_point last_;
+};
 
 }  // namespace tendril::dynamics

@@ -66,6 +66,17 @@ void add_common_schema(Schema& s) {
   s.boolean("checkpoint", "write a full-precision checkpoint into the output folder when the run stops")
       .defaults(true);
   s.string("checkpoint_file", "checkpoint file name inside the output folder").defaults(std::string("checkpoint.txt"));
+  s.integer("checkpoint_every.steps", "also write a checkpoint every N accepted steps while running (0: not by "
+                                      "step count), as <checkpoint_file stem>.<step><extension>, e.g. checkpoint.000120.txt")
+      .defaults(std::int64_t(0))
+      .non_negative();
+  s.real("checkpoint_every.minutes", "min", "also write a periodic checkpoint after this much wall-clock time since "
+                                            "the last one (0: not by time)")
+      .defaults(10.0)
+      .non_negative();
+  s.integer("checkpoint_keep", "periodic checkpoints kept in the output folder: older ones are removed")
+      .defaults(std::int64_t(2))
+      .at_least(1);
   s.string("resume_from", "continue from this checkpoint file (state, step size, counters, histories)").optional();
   s.real("length_scale", "m", "length that scales translational error estimates (default: the model's "
                               "bounding-box diagonal)")
@@ -107,6 +118,9 @@ CommonSettings read_common(const Params& p) {
   s.checkpoint_file = p.string("checkpoint_file");
   if (s.checkpoint_file.empty() || s.checkpoint_file.find('/') != std::string::npos)
     throw InputError(p.where("checkpoint_file"), "must be a plain file name (it is written into the output folder)");
+  s.checkpoint_every_steps = int(p.integer("checkpoint_every.steps"));
+  s.checkpoint_every_minutes = p.real("checkpoint_every.minutes");
+  s.checkpoint_keep = int(p.integer("checkpoint_keep"));
   if (p.has("resume_from")) s.resume_from = p.string("resume_from");
   s.length_scale = optional_real(p, "length_scale");
   if (s.dt_min && s.dt_max && *s.dt_min > *s.dt_max)

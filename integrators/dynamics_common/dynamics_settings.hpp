@@ -37,6 +37,9 @@ struct CommonSettings {
   Damping damping;
   bool write_checkpoint = true;
   std::string checkpoint_file = "checkpoint.txt";
+  int checkpoint_every_steps = 0;         // periodic checkpoints (checkpoint.hpp); 0: off
+  double checkpoint_every_minutes = 10.0;  // 0: off
+  int checkpoint_keep = 2;
   std::string resume_from;             // "" = start from the scene's initial state
   std::optional<double> length_scale;  // m, scales translational error estimates
 };

@@ -290,6 +290,14 @@ void ExplicitIntegrator::run(Run& run) {
     ex.accelerations(0.0, damping);
   }
 
+  auto checkpoint = [&] {
+    dynamics::Checkpoint cp{"explicit", sys.save(), {}};
+    cp.scalars = {{"h_next", h}, {"steps", double(accepted)}, {"work_external", work.external},
+                  {"work_damping", work.damping}, {"damping_mass", damping}};
+    return cp;
+  };
+  dynamics::PeriodicCheckpoints periodic(run.output_dir(), c.checkpoint_file, c.write_checkpoint, c.checkpoint_every_steps,
+                                         c.checkpoint_every_minutes, c.checkpoint_keep);
   dynamics::StopRule stop(c);
   const double t0 = model.state().t;
   StepInfo info;
@@ -306,8 +314,15 @@ void ExplicitIntegrator::run(Run& run) {
     ex.assemble_inertia();
     const bool estimate = !c.dt && s_.estimate_every > 0 && accepted > 0 && accepted % s_.estimate_every == 0;
     if (estimate) h = stable_step();
+    // Never past t_end (an estimated stable step may exceed the whole span), and a step that
+    // no longer moves the clock (t + h == t: a stable step shrunk below the round-off of t)
+    // is a failure, not a loop that runs to max_steps without time passing.
     const double remaining = c.t_end - model.state().t;
     const double h_try = remaining <= 1.1 * h ? remaining : h;
+    if (!(h_try > 0.0) || !std::isfinite(h_try) || !(model.state().t + h_try > model.state().t))
+      throw Error("explicit: the time step " + format_number(h_try) + " no longer advances the time t = " +
+                  format_number(model.state().t) + " (t + dt == t in double precision) after " + std::to_string(accepted) +
+                  " steps; the stable step is too small for this time span");
     const std::vector<double> f0 = sys.external_force(), d0 = ex.damping_force(damping);
     StepTransaction transaction(run);
     std::vector<double> dq = ex.step(h_try, damping, false);
@@ -331,20 +346,15 @@ void ExplicitIntegrator::run(Run& run) {
     info.scalars = dynamics::step_scalars(ex.kinetic(), sys.energy(), work, 0.0);
     run.step_accepted(info);
     run.set_progress(info.final ? 1.0 : stop.progress(t0, model.state().t, accepted));
+    if (!info.final && periodic.due(accepted)) periodic.write(checkpoint(), model, accepted);
   }
   run.stats().stop_reason = reason;
   const double T = ex.kinetic(), U = sys.energy();
   run.log("explicit: " + reason + " at t = " + format_number(model.state().t) + " after " + std::to_string(accepted) +
           " steps; kinetic " + format_number(T) + ", internal " + format_number(U) + ", external work " + format_number(work.external) +
           ", damping work " + format_number(work.damping) + ", balance " + format_number(T + U + work.damping - work.external));
-  if (!run.output_dir().empty()) {
-    if (c.write_checkpoint) {
-      dynamics::Checkpoint cp{"explicit", sys.save(), {}};
-      cp.scalars = {{"h_next", h}, {"steps", double(accepted)}, {"work_external", work.external},
-                    {"work_damping", work.damping}, {"damping_mass", damping}};
-      dynamics::write_checkpoint(run.output_dir() + "/" + c.checkpoint_file, cp, model);
-    }
-  }
+  if (!run.output_dir().empty() && c.write_checkpoint)
+    dynamics::write_checkpoint(run.output_dir() + "/" + c.checkpoint_file, checkpoint(), model);
 }
 
 }  // namespace tendril::explicit_dynamics

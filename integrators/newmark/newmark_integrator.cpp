@@ -67,16 +67,19 @@ void NewmarkIntegrator::run(Run& run) {
   auto energy_row = [&](StepInfo& info, double err) {
     info.scalars = dynamics::step_scalars(dynamics::kinetic_energy(model, inertia), sys.energy(), work, err);
   };
+  auto checkpoint = [&] {
+    dynamics::Checkpoint cp{"newmark", sys.save(), {}};
+    cp.scalars = {{"h_next", h}, {"steps", double(accepted)}, {"work_external", work.external},
+                  {"work_damping", work.damping}, {"damping_mass", damping_mass},
+                  {"solver_ldlt", sys.solver().kind() == Factorization::LDLT ? 1.0 : 0.0}};
+    return cp;
+  };
   auto write_outputs = [&] {
     if (run.output_dir().empty()) return;
-    if (c.write_checkpoint) {
-      dynamics::Checkpoint cp{"newmark", sys.save(), {}};
-      cp.scalars = {{"h_next", h}, {"steps", double(accepted)}, {"work_external", work.external},
-                    {"work_damping", work.damping}, {"damping_mass", damping_mass},
-                    {"solver_ldlt", sys.solver().kind() == Factorization::LDLT ? 1.0 : 0.0}};
-      dynamics::write_checkpoint(run.output_dir() + "/" + c.checkpoint_file, cp, model);
-    }
+    if (c.write_checkpoint) dynamics::write_checkpoint(run.output_dir() + "/" + c.checkpoint_file, checkpoint(), model);
   };
+  dynamics::PeriodicCheckpoints periodic(run.output_dir(), c.checkpoint_file, c.write_checkpoint, c.checkpoint_every_steps,
+                                         c.checkpoint_every_minutes, c.checkpoint_keep);
 
   StepInfo info;
   info.step = accepted;
@@ -145,6 +148,7 @@ void NewmarkIntegrator::run(Run& run) {
     energy_row(info, r.error);
     run.step_accepted(info);
     run.set_progress(info.final ? 1.0 : stop.progress(t0, model.state().t, accepted));
+    if (!info.final && periodic.due(accepted)) periodic.write(checkpoint(), model, accepted);
   }
   stats.stop_reason = reason;
   const double T = dynamics::kinetic_energy(model, inertia), U = sys.energy();
