@@ -3,7 +3,9 @@
 # test_cli_robust: what a careless or hostile scene meets (issue classes: unreachable
 # selections, integer ranges, hangs, factory errors, resource bounds, output confinement,
 # stop outcomes, resumed histories, RUNPATH, plugin folder permissions).
-foreach(t test_cli test_cli_robust)
+# test_cli_robust_runs: runs that must end clearly (singular systems, non-finite increments,
+# explicit steps at t_end, SIGKILL and periodic checkpoints).
+foreach(t test_cli test_cli_robust test_cli_robust_runs)
   tendril_add_test(${t} SOURCES ${t}.cpp)
   target_compile_definitions(${t} PRIVATE
     TENDRIL_EXE="$<TARGET_FILE:tendril>"
@@ -20,6 +22,7 @@ foreach(group elements contact plugins integrators analyses)
     if(TARGET tendril_${dir})
       add_dependencies(test_cli tendril_${dir})
       add_dependencies(test_cli_robust tendril_${dir})
+      add_dependencies(test_cli_robust_runs tendril_${dir})
     endif()
   endforeach()
 endforeach()
