@@ -13,6 +13,7 @@
 
 #include "scene_parameters.hpp"
 #include "scene_ties.hpp"
+#include "tendril/factory_context.hpp"
 #include "tendril/input_file.hpp"
 #include "tendril/scene.hpp"
 #include "yaml_params.hpp"
@@ -631,6 +632,7 @@ class SceneBuilder {
     const YAML::Node integ = root_["integrator"];
     scene.integrator_type = str_of(integ["type"]);
     scene.integrator = decided_by_scene(at(file_, integ, "integrator"), "the integrator", [&] {
+      const FactoryModelScope model_in_scope(&scene.model);  // factories may check against the model
       return reg.find(Kind::Integrator, scene.integrator_type)->integrator(IntegratorArgs{params_.at("integrator")});
     });
     if (const YAML::Node obs = root_["observers"]) {

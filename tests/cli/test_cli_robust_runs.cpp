@@ -84,6 +84,35 @@ TEST_F(RobustRuns, SupportedSystemsStillRunEvenWithLargeStiffnessContrasts) {
   }
 }
 
+// --- the static control node: decided at check, with file, line and key ---
+TEST_F(RobustRuns, ControlNodesAreDecidedAtCheck) {
+  auto scene = [](const std::string& control) {
+    return "bodies:\n  - {name: b, element: truss, mesh: {generator: line, start: [0, 0, 0], end: [1, 0, 0], elements: 2},\n"
+           "     material: {E: 1}, section: {A: 1}, boundary: [{nodes: [0], fix: all}, {all: true, fix: [uy, uz]}],\n"
+           "     loads: [{nodes: [2], force: [1, 0, 0], scale: {type: linear, slope: 1}}]}\n"
+           "integrator:\n  type: static\n  method: displacement\n  control: " + control + "\n  stop: {displacement: 0.1}\n";
+  };
+  struct Case {
+    std::string control, where, message;
+  } cases[] = {
+      {"{near: [1.0e200, 0, 0], dof: ux}", "ctl.yaml:8 (integrator.control.near)", "near"},
+      {"{node: 7, dof: ux}", "ctl.yaml:8 (integrator.control.node)", "control.node 7 does not exist (the model has 3 nodes)"},
+      {"{node: 1, dof: uy}", "ctl.yaml:8 (integrator.control.node)", "the control DOF uy of node 1 is constrained"},
+      {"{node: 5, body: b, dof: ux}", "ctl.yaml:8 (integrator.control.node)", "control.node 5 is outside body 'b'"},
+  };
+  for (const auto& c : cases) {
+    const Result r = tendril("check '" + write("ctl.yaml", scene(c.control)) + "'");
+    EXPECT_EQ(r.status, 2) << c.control << r.output;
+    EXPECT_TRUE(contains(r.output, c.where)) << r.output;
+    EXPECT_TRUE(contains(r.output, c.message)) << r.output;
+  }
+  // A good control node checks and runs: u = 0.1 reached at the free end.
+  const Result ok = tendril("run '" + write("ok.yaml", scene("{node: 2, dof: ux}") + "observers: [{type: summary}]\n") +
+                            "' --quiet --out '" + (dir_ / "ok").string() + "'");
+  EXPECT_EQ(ok.status, 0) << ok.output;
+  EXPECT_TRUE(contains(read(dir_ / "ok" / "summary.json"), "stop.displacement reached"));
+}
+
 // --- an increment that overflowed: a clear failure, not an endless cut-back ---
 TEST_F(RobustRuns, NonFiniteIncrementsFailTheRun) {
   // dR/dt = 1e300 on a bar of E = 1e-300: the tangent displacement per unit t overflows, and so
