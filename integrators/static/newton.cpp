@@ -6,6 +6,7 @@
 
 #include <tendril/error.hpp>
 
+#include "rigid_modes.hpp"
 #include "vector_ops.hpp"
 
 namespace tendril::statics {
@@ -68,6 +69,13 @@ void Newton::evaluate(bool tangent) {
 
 bool Newton::factorize(int& negative_pivots, std::string& why) {
   factor_valid_ = false;
+  // Before the run's first factorization (the tangent at the start, inside the step, so no
+  // extra contact search): a rigid motion nothing resists is refused with its name; a solve
+  // would fail, or return an arbitrary rigid part.
+  if (!rigid_motions_checked_) {
+    rigid_motions_checked_ = true;
+    refuse_free_rigid_motions(sys_);
+  }
   if (back_to_cholesky_) {
     run_.log("static: tangent positive definite again; switching the solver back to Cholesky");
     sys_.solver().set_kind(Factorization::Cholesky);

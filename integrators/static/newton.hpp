@@ -93,6 +93,7 @@ class Newton {
   std::uint64_t factor_pattern_ = 0;
   int factor_negative_pivots_ = 0;
   bool tangent_current_ = false;
+  bool rigid_motions_checked_ = false;  // before the run's first factorization (rigid_modes.hpp)
 };
 
 }  // namespace tendril::statics

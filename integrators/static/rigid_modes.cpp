@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include <tendril/error.hpp>
 #include <tendril/format.hpp>
 
 #include "vector_ops.hpp"
@@ -19,7 +20,7 @@ using Vec6 = std::array<double, 6>;
 // Resistance of a mode q relative to the stiffness of what it moves (Jacobi-scaled, see
 // below): candidates below kCandidate in the 2-norm, free below kTolerance in the max norm.
 constexpr double kCandidate = 1e-3;
-constexpr double kTolerance = 1e-8;
+constexpr double kTolerance = 1e-12;
 
 // Eigen-decomposition of a small symmetric matrix (cyclic Jacobi): a = V diag(lambda) V^T,
 // eigenvectors in the columns of v.
@@ -243,7 +244,7 @@ std::vector<std::string> free_rigid_motions(const System& sys) {
   jacobi(H, lambda, V);
   // Candidates by the 2-norm (cheap, an eigenproblem of size 6), judged in the max norm: the
   // 2-norm of a resistance confined to a few DOFs (one support) shrinks like 1/sqrt(n) while
-  // the max norm does not, and a support as soft as 1e-8 of the structure's diagonal stiffness
+  // the max norm does not, and a support as soft as 1e-12 of the diagonal stiffness of what it holds
   // still counts. The max-norm ratio of a true rigid motion is round-off (1e-16 on beams of
   // 8 to 512 elements with EA/EI from 1e4 to 1e10; the 2-norm eigenvalue, a square, only
   // resolves 1e-8).
@@ -268,5 +269,14 @@ std::vector<std::string> free_rigid_motions(const System& sys) {
   return describe(orthonormal(free), c, size);
 }
 
-}  // namespace tendril::statics
+void refuse_free_rigid_motions(const System& sys) {
+  const std::vector<std::string> free = free_rigid_motions(sys);
+  if (free.empty()) return;
+  std::string list;
+  for (std::size_t i = 0; i < free.size(); ++i) list += (i == 0 ? "" : i + 1 == free.size() ? " and " : ", ") + free[i];
+  throw Error("static: the stiffness matrix is singular: " + list + (free.size() == 1 ? " is" : " are") +
+              " not constrained (no support, tie or interaction resists " + (free.size() == 1 ? "it" : "them") +
+              "); fix with boundary conditions");
+}
 
+}  // namespace tendril::statics

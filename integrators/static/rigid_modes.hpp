@@ -17,5 +17,8 @@ namespace tendril::statics {
 // (0, 0, 0)", ...; empty when every rigid motion is resisted. Reads the tangent the system
 // last assembled (call after evaluate(true)).
 std::vector<std::string> free_rigid_motions(const System& sys);
+// Throws Error "static: the stiffness matrix is singular: translation along x is not
+// constrained (...)" when free_rigid_motions() finds any.
+void refuse_free_rigid_motions(const System& sys);
 
 }  // namespace tendril::statics

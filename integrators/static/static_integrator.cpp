@@ -12,7 +12,6 @@
 #include "control_dof.hpp"
 #include "newton.hpp"
 #include "path_methods.hpp"
-#include "rigid_modes.hpp"
 #include "vector_ops.hpp"
 
 namespace tendril::statics {
@@ -102,27 +101,6 @@ void StaticIntegrator::run(Run& run) {
   if (s_.method != Method::Load && !s_.rate_by_difference && !(norm(sys.external_force_rate()) > 0.0))
     throw Error(std::string("static: method ") + (s_.method == Method::ArcLength ? "arc_length" : "displacement") +
                 " needs loads that depend on t (give the loads a scale such as {type: linear, slope: 1})");
-  // A rigid motion nothing resists makes the tangent singular: refused before the first solve,
-  // with the motion named (a solve would fail, or return an arbitrary rigid part).
-  bool evaluated = false;
-  try {
-    sys.evaluate(true);
-    evaluated = true;
-  } catch (const Error&) {
-    // e.g. a non-finite force: Newton reports it below
-  }
-  if (evaluated) {
-    const std::vector<std::string> free = free_rigid_motions(sys);
-    if (!free.empty()) {
-      std::string list;
-      for (std::size_t i = 0; i < free.size(); ++i)
-        list += (i == 0 ? "" : i + 1 == free.size() ? " and " : ", ") + free[i];
-      stats.stop_reason = "free rigid motion";
-      throw Error("static: the stiffness matrix is singular: " + list + (free.size() == 1 ? " is" : " are") +
-                  " not constrained (no support, tie or interaction resists " + (free.size() == 1 ? "it" : "them") +
-                  "); fix with boundary conditions");
-    }
-  }
   LoadControl load;
   int initial_iterations = 0;
   {

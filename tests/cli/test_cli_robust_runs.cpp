@@ -4,6 +4,9 @@
 // t_end, and a run killed with SIGKILL resumes from its latest periodic checkpoint to the
 // uninterrupted run's final state, to the bit.
 #include <algorithm>
+#include <array>
+#include <cstdio>
+#include <map>
 #include <cmath>
 #include <sstream>
 #include <vector>
@@ -111,6 +114,118 @@ TEST_F(RobustRuns, ControlNodesAreDecidedAtCheck) {
                             "' --quiet --out '" + (dir_ / "ok").string() + "'");
   EXPECT_EQ(ok.status, 0) << ok.output;
   EXPECT_TRUE(contains(read(dir_ / "ok" / "summary.json"), "stop.displacement reached"));
+}
+
+// --- the pinched hemisphere with the default static settings ---
+// MacNeal & Harder (1985) / Belytschko et al. (1985): hemisphere R = 10, h = 0.04,
+// E = 6.825e7, nu = 0.3, free equator, four radial point loads F = 2 on it, alternately
+// inward (x) and outward (y); radial displacement under the load 0.0924 (linear). Here 0.5 %
+// of the load (the run that once cut its step to 1/256), far in the linear range. Mesh: the
+// four upper faces of an octahedron, each cut into n^2 triangles and projected onto the sphere
+// (load points and equator points at 45 degrees are nodes; valence 4 at the pole and the load
+// points). Rigid motions are held where the load pattern's symmetry makes the displacement
+// vanish: the pole (all), uy at (R, 0, 0), uz at the equator nodes at 45 and 135 degrees.
+std::string hemisphere_obj(int n) {
+  const double R = 10.0;
+  std::vector<std::array<double, 3>> v;
+  std::map<std::array<long long, 3>, int> index;
+  std::string faces;
+  auto node = [&](const std::array<double, 3>& p) {
+    const std::array<long long, 3> key{std::llround(p[0] * 1e9), std::llround(p[1] * 1e9), std::llround(p[2] * 1e9)};
+    auto [it, fresh] = index.emplace(key, int(v.size()));
+    if (fresh) v.push_back(p);
+    return it->second + 1;
+  };
+  const double axes[4][3] = {{1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, -1, 0}};
+  for (int q = 0; q < 4; ++q) {
+    const double* A = axes[q];
+    const double* B = axes[(q + 1) % 4];
+    auto point = [&](int i, int j) {
+      std::array<double, 3> p;
+      for (int k = 0; k < 3; ++k) p[k] = (n - i - j) * A[k] / n + i * B[k] / n + (k == 2 ? double(j) / n : 0.0);
+      const double l = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+      for (double& c : p) c *= R / l;
+      return node(p);
+    };
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n - j; ++i) {
+        const int a = point(i, j), b = point(i + 1, j), c = point(i, j + 1);
+        faces += "f " + std::to_string(a) + " " + std::to_string(b) + " " + std::to_string(c) + "\n";
+        if (i + j + 1 < n) faces += "f " + std::to_string(b) + " " + std::to_string(point(i + 1, j + 1)) + " " + std::to_string(c) + "\n";
+      }
+  }
+  std::string text;
+  char line[96];
+  for (const auto& p : v) {
+    std::snprintf(line, sizeof line, "v %.17g %.17g %.17g\n", p[0], p[1], p[2]);
+    text += line;
+  }
+  return text + faces;
+}
+
+TEST_F(RobustRuns, PinchedHemisphereConvergesWithDefaultsToThePublishedDisplacement) {
+  const double F = 0.005 * 2.0, reference = 0.0924;
+  double u[2] = {0, 0};
+  const int meshes[2] = {16, 32};
+  for (int m = 0; m < 2; ++m) {
+    const int n = meshes[m];
+    write("hemi.obj", hemisphere_obj(n));
+    const std::string f = std::to_string(F), a = std::to_string(10.0 / std::sqrt(2.0));
+    const std::string scene =
+        "bodies:\n  - name: hemi\n    element: loop_shell\n    mesh: {generator: obj_triangles, file: hemi.obj}\n"
+        "    material: {E: 6.825e7, nu: 0.3}\n    thickness: 0.04\n    boundary:\n"
+        "      - {near: [0, 0, 10], fix: all}\n      - {near: [10, 0, 0], fix: [uy]}\n"
+        "      - {near: [" + a + ", " + a + ", 0], fix: [uz]}\n      - {near: [-" + a + ", " + a + ", 0], fix: [uz]}\n"
+        "    loads:\n"
+        "      - {near: [10, 0, 0], force: [-" + f + ", 0, 0], scale: {type: linear, slope: 1}}\n"
+        "      - {near: [-10, 0, 0], force: [" + f + ", 0, 0], scale: {type: linear, slope: 1}}\n"
+        "      - {near: [0, 10, 0], force: [0, " + f + ", 0], scale: {type: linear, slope: 1}}\n"
+        "      - {near: [0, -10, 0], force: [0, -" + f + ", 0], scale: {type: linear, slope: 1}}\n"
+        "integrator: {type: static}\n"
+        "observers: [{type: probe, near: [[10, 0, 0], [0, 10, 0]]}, {type: summary}]\n";
+    const fs::path out = dir_ / ("hemi" + std::to_string(n));
+    const Result r = tendril("run '" + write("hemi.yaml", scene) + "' --quiet --out '" + out.string() + "'");
+    ASSERT_EQ(r.status, 0) << r.output;
+    const std::string summary = read(out / "summary.json");
+    auto number = [&](const std::string& key) {
+      const std::size_t p = summary.find("\"" + key + "\": ");
+      return p == std::string::npos ? -1.0 : std::stod(summary.substr(p + key.size() + 4));
+    };
+    // Default settings: no rejected step, at most 3 Newton iterations per step (the initial
+    // state's included), where the residual line search once stalled at 15.
+    EXPECT_EQ(number("rejected_steps"), 0) << summary;
+    EXPECT_LE(number("newton_iterations"), 3 * (number("steps") + 1)) << summary;
+    const std::vector<std::string> row = last_row(read(out / "probe.csv"));
+    ASSERT_GE(row.size(), 15u);
+    const double inward = -std::stod(row[6]) / (F / 2.0), outward = std::stod(row[13]) / (F / 2.0);
+    EXPECT_NEAR(inward, outward, 1e-3 * inward) << "the two load points see the same radial displacement";
+    u[m] = inward;
+    std::printf("pinched hemisphere n = %d (%d triangles): radial displacement %.5f for F = 2 (published %.4f)\n", n,
+                4 * n * n, inward, reference);
+  }
+  // Measured 0.09409 (n = 16) and 0.09357 (n = 32): 1.3 % above the published value, with a
+  // change of 0.55 % between the meshes (the discretisation error's size).
+  EXPECT_NEAR(u[1], reference, 0.02 * reference);
+  EXPECT_NEAR(u[0], u[1], 0.01 * u[1]);
+}
+
+TEST_F(RobustRuns, ShellWithAFreeRotationIsRefused) {
+  // The hemisphere above without the support that holds its rotation about the z axis: the
+  // loads are symmetric, so a solve would hand back the right deformation plus an arbitrary
+  // twist (a shell whose ties left one rigid mode free gave 0.070, 0.140, 0.075 for 0.093).
+  write("hemi.obj", hemisphere_obj(8));
+  const std::string a = std::to_string(10.0 / std::sqrt(2.0));
+  const std::string scene =
+      "bodies:\n  - name: hemi\n    element: loop_shell\n    mesh: {generator: obj_triangles, file: hemi.obj}\n"
+      "    material: {E: 6.825e7, nu: 0.3}\n    thickness: 0.04\n    boundary:\n"
+      "      - {near: [0, 0, 10], fix: all}\n"
+      "      - {near: [" + a + ", " + a + ", 0], fix: [uz]}\n      - {near: [-" + a + ", " + a + ", 0], fix: [uz]}\n"
+      "    loads:\n      - {near: [10, 0, 0], force: [-0.01, 0, 0]}\n      - {near: [-10, 0, 0], force: [0.01, 0, 0]}\n"
+      "integrator: {type: static}\n";
+  const Result r = tendril("run '" + write("twist.yaml", scene) + "' --quiet --out '" + (dir_ / "twist").string() + "'");
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_TRUE(contains(r.output, "the stiffness matrix is singular: rotation about the axis along z through (0, 0, 0) is not constrained"))
+      << r.output;
 }
 
 // --- an increment that overflowed: a clear failure, not an endless cut-back ---
