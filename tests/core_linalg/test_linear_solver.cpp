@@ -1,6 +1,7 @@
 // LinearSolver (CHOLMOD): solutions against known vectors, reuse of the symbolic analysis,
 // failure reporting for matrices that are not positive definite or singular, and the inertia
-// reported by LDL^T against closed-form and dense eigenvalues.
+// reported by LDL^T against closed-form and dense eigenvalues, and the residual check that
+// refuses a numerically singular solve.
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
@@ -326,6 +327,42 @@ TEST(LinearSolver, BackendDescriptionNamesCholmodAndBlas) {
   const std::string d = LinearSolver::backend_description();
   EXPECT_EQ(d.rfind("CHOLMOD ", 0), 0u) << d;
   EXPECT_NE(d.find("BLAS: "), std::string::npos) << d;
+}
+
+}  // namespace
+}  // namespace tendril::test
+
+namespace tendril::test {
+namespace {
+
+// A free-free chain (1D Laplacian, singular: its null vector is the constant) shifted by 1e-15
+// on the diagonal: every pivot passes the relative pivot test, yet the condition number is
+// about 4e15, so a right-hand side with a component along the constant gives a "solution"
+// that is mostly round-off. The solve's residual check refuses it; a right-hand side in the
+// range (orthogonal to the constant) is still solved.
+TEST(LinearSolverCholesky, NumericallySingularSolveIsRefusedByItsResidual) {
+  const int n = 100;
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n, n);
+  for (int i = 0; i + 1 < n; ++i) {
+    M(i, i) += 1.0, M(i + 1, i + 1) += 1.0;
+    M(i, i + 1) -= 1.0, M(i + 1, i) -= 1.0;
+  }
+  for (int i = 0; i < n; ++i) M(i, i) += 1e-15;
+  LinearSolver solver(Factorization::LDLT);
+  const SparseMatrix A = from_dense(M, 1);
+  const FactorResult r = solver.factorize(A);
+  ASSERT_TRUE(r.ok) << r.message;
+  std::vector<double> b(n, 0.0), x(n, 0.0);
+  b[0] = 1.0;  // net force 1: nothing balances it
+  try {
+    solver.solve(b.data(), x.data());
+    FAIL() << "solved a numerically singular system: x[0] = " << x[0];
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("numerically singular: the solution leaves a relative residual"), std::string::npos) << e.what();
+  }
+  b[n - 1] = -1.0;  // balanced: in the range of the chain; x = its (unique up to the constant) solution
+  solver.solve(b.data(), x.data());
+  for (int i = 0; i + 1 < n; ++i) EXPECT_NEAR(x[i] - x[i + 1], 1.0, 1e-6) << i;  // unit stretch of every link
 }
 
 }  // namespace
