@@ -31,6 +31,7 @@ struct StepSize {
       // Crisfield's rule: scale with sqrt(desired / actual iterations), within [1/2, 2].
       const double f = std::sqrt(double(desired_iterations) / std::max(iterations, 1));
       a = std::min(a * std::clamp(f, 0.5, 2.0), max);
+      if (!std::isfinite(a)) a = std::abs(h);  // growth never makes a finite increment infinite
     } else {
       a = std::min(2.0 * a, std::abs(nominal));  // recover the fixed size after a cut
     }
@@ -145,6 +146,13 @@ void StaticIntegrator::run(Run& run) {
       break;
     }
   }
+  // A non-finite increment (an arc length from a tangent displacement that overflowed) would be
+  // halved forever: inf / 2 is inf, and NaN passes no bound.
+  if (!std::isfinite(size.h)) {
+    stats.stop_reason = "increment not finite";
+    throw Error("static (" + std::string(method->name()) + "): the first increment is " + format_number(size.h) +
+                " (not finite): the loads are too large for the stiffness, or arc_length.initial / increment overflow");
+  }
   size.nominal = size.h;
   size.min = s_.min_increment ? *s_.min_increment : 1e-6 * std::abs(size.h);
   size.max = s_.max_increment ? *s_.max_increment : 10.0 * std::abs(size.h);
@@ -197,7 +205,13 @@ void StaticIntegrator::run(Run& run) {
       size.h = 0.5 * h;  // half of what was tried (h may have been clipped to a target)
       run.log("static: step " + std::to_string(accepted + 1) + " (" + method->name() + ", increment " +
               format_number(h) + ") rejected: " + r.failure + "; retrying with " + format_number(size.h));
-      if (std::abs(size.h) < size.min) {
+      if (!std::isfinite(size.h)) {
+        stats.stop_reason = "increment not finite";
+        throw Error("static (" + std::string(method->name()) + "): the increment became " + format_number(size.h) +
+                    " (not finite) at t = " + format_number(model.state().t) + " after " + std::to_string(accepted) +
+                    " accepted steps; last failure: " + last_failure);
+      }
+      if (!(std::abs(size.h) >= size.min)) {
         stats.stop_reason = "increment below min_increment";
         throw Error("static (" + std::string(method->name()) + "): the increment fell below min_increment " +
                     format_number(size.min) + " at t = " + format_number(model.state().t) + " after " + std::to_string(accepted) +
