@@ -1,0 +1,77 @@
+# The paper's ring filament in a closed elastic sheet (Fig. 1, Fig. 5; Methods): a naturally
+# straight ring grows as l = exp(lambda t) inside a spherical Loop-subdivision sheet, with
+# Hertz-Kelvin-Voigt contact and Coulomb friction (mu_s = mu, mu_d = 0.9 mu) between all
+# surfaces, integrated by Newmark with adaptive steps as in the paper. Written in the paper's
+# numbers; everything else follows from them.
+#   tendril check scenes/paper/ring_in_sheet.yaml --set sigma=30 --set mu=0.5
+#   tendril run   scenes/paper/ring_in_sheet.yaml --set seed=2 --out out/sheet_s2
+# Cost: every Newton iteration factorizes the whole model; the adaptive step stays near 1e-5 s
+# from the start (scenes/README.md), so growth to l = 2 is a long run at any resolution.
+scene: {name: ring-in-sheet, description: "the paper's ring filament growing in a closed elastic sheet"}
+
+parameters:
+  sigma: 20            # R / r: radius of the sheet's middle surface over the filament radius
+  gamma: 400           # (R / h)^2: sheet slenderness
+  epsilon: 1.0e4       # E_f / E_s: stiffness contrast
+  mu: 0                # static friction coefficient mu_s (mu_d = 0.9 mu_s)
+  l_end: 3             # final l = L(t) / L(0)
+  lambda: 1            # growth rate (1/s): l = exp(lambda t)
+  seed: 1              # realization: seed of the random initial deflection
+  resolution: 256      # elements of the filament
+  level: 4             # icosphere level of the sheet: 20 4^level triangles (paper: 5, 20480)
+  # The paper's materials: 2r = 1 mm, E_f = 1 GPa, rho_f = rho_s = 1 g/cm^3, nu_f = nu_s = 1/3.
+  r: 0.0005            # m
+  E_f: 1.0e9           # Pa
+  rho: 1000            # kg/m^3
+  nu: "1/3"
+  R: "${sigma * r}"                       # m
+  h: "${R / sqrt(gamma)}"                 # sheet thickness (m)
+  E_s: "${E_f / epsilon}"                 # Pa
+  # The Loop limit surface of an icosphere lies inside its control net by 0.0231 R 4^(2 - level)
+  # (measured from the enclosed volume, levels 3 and 4): mesh it larger so the limit surface is R.
+  R_mesh: "${R / (1 - 0.0231 * 4^(2 - level))}"
+  # Contact sees the flat triangles through the limit points, which sag inside the limit
+  # surface by up to a^2/(6R), a ~ 1.0515 R / 2^level the edge length.
+  sag: "${(1.0515 * R / 2^level)^2 / (6 * R)}"
+  R_f: "${R - h / 2 - r - sag - 0.05 * r}"   # initial ring radius (centre line)
+  deflection: "${0.02 * r}"               # the tiny random deflection of the seed ring (m)
+  # Love's lowest (m = 2) in-plane bending frequency of the ring, 6/sqrt(5) sqrt(EI/(rho A R_f^4)):
+  # the damping frequency (the model is free, so it cannot be found from the tangent).
+  omega2: "${6 / sqrt(5) * sqrt(E_f * r^2 / (4 * rho * R_f^4))}"
+
+bodies:
+  - name: filament
+    element: reissner_beam
+    material: {E: "${E_f}", nu: "${nu}", rho: "${rho}"}
+    section: {r: "${r}"}
+    reference: straight
+    growth: {type: exponential, rate: "${lambda}"}
+    mesh: {generator: ring, radius: "${R_f}", elements: "${resolution}", perturbation: "${deflection}", seed: "${seed}"}
+  - name: sheet
+    element: loop_shell
+    mesh: {generator: icosphere, radius: "${R_mesh}", level: "${level}"}
+    material: {E: "${E_s}", nu: "${nu}", density: "${rho}"}
+    thickness: "${h}"
+
+interactions:
+  - type: hertz_coulomb
+    bodies: [filament, sheet]
+    material: {E: ["${E_f}", "${E_s}"], nu: ["${nu}"]}
+    friction: {mu_s: "${mu}", mu_d: "${0.9 * mu}"}
+    damping: {restitution: 0.5}            # Kelvin-Voigt
+
+integrator:
+  type: newmark
+  t_end: "${ln(l_end) / lambda}"
+  dt: 1.0e-5
+  gamma: 0.6                               # damps the beam's stiff rotary modes (beta = (gamma + 1/2)^2 / 4)
+  beta: 0.3025
+  damping: {ratio: 0.05, frequency: "${omega2}"}   # small subcritical viscous damping
+
+observers:
+  - {type: energy}
+  - {type: quantities}
+  - {type: vtk, every: 50}
+  - {type: summary}
+
+output: out/paper/ring_in_sheet
