@@ -10,9 +10,11 @@
 # the control net, by 0.0231 R 4^(2 - level)) has radius R.
 #
 # Status: the load-controlled path stops converging shortly after first contact with the sheet
-# (l = 1.0086 on a level-3 sheet: Newton stalls at a residual of ~1e-4 of the load in the
-# non-smooth Hertz contact of the ring against the faceted sheet), so l_end is set below that;
-# growth to the ring's first self-contact (l ~ 2.1-2.5) does not run yet (scenes/README.md).
+# (l = 1.0086 on a level-3 sheet: Newton stagnates at a residual of ~1e-4 of the load), so
+# l_end is set below that; growth to the ring's first self-contact does not run yet.
+# Measured: first sheet contact between l = 1.0006 and 1.0014; about 50 s of CPU per growth step
+# (the ring's tangent is indefinite, so the simplicial LDL^T factorization runs), 30 steps.
+# Details and causes: scenes/README.md.
 #   tendril run scenes/ring_in_sheet.yaml            # out/ring_in_sheet
 scene: {name: ring-in-sheet, description: "the paper's ring filament growing inside a closed elastic sheet"}
 

@@ -3,3 +3,8 @@
 # 10^3 ... 10^5 primitives. Writes a CSV; not run in CI.
 add_executable(bench_contact_search contact_search.cpp)
 target_link_libraries(bench_contact_search PRIVATE hertz_coulomb_impl Eigen3::Eigen)
+
+# Search + narrow phase against one Newton iteration (assembly, factorization, solve) of the same
+# model at the paper's size (loads the plugins from the build tree).
+add_executable(bench_contact_vs_newton contact_vs_newton.cpp)
+target_link_libraries(bench_contact_vs_newton PRIVATE tendril_core)
