@@ -5,7 +5,7 @@
 # The free sheet follows its reference (a sphere of radius s R) until its inner surface,
 # s R - h/2, meets the ring at s_c = (R_f + r + h/2)/R = 1 - c/R = 0.9975 (c = r/20 the initial
 # clearance); from there the ring holds the equator out and the sheet's membrane tightens
-# around it. Quasi-static (static integrator, t = 1 - s); measured: 9 steps to s = 0.99 in 15 s of CPU.
+# around it. Quasi-static (static integrator, t = 1 - s); measured (64 elements): 9 steps to s = 0.99 in 15 s of CPU.
 #   tendril run scenes/shrinking_sheet.yaml          # out/shrinking_sheet
 scene: {name: ring-in-shrinking-sheet, description: "fixed-length ring inside a sheet whose reference shrinks"}
 
