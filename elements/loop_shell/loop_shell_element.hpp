@@ -50,6 +50,7 @@ class LoopShellElement : public Element {
   std::vector<NodeWeight> node_point(int node) const override;
   OutputGeometry output(const StateView& state) const override;
   ContactSurface contact_surface() const override;
+  ContactMaterial contact_material() const override { return {props_.youngs_modulus, props_.poisson}; }
 
   // enclosed_volume (the V of the pressure potential) and area of the limit surface.
   std::vector<std::pair<std::string, double>> quantities(const StateView& state) const override;

@@ -24,6 +24,7 @@ enum class Reference { Mesh, Straight };
 struct BeamProperties {
   SectionStiffness stiffness;
   double contact_radius = 0;    // radius of the contact segments; 0: none
+  ContactMaterial contact_material;  // E and nu of the section's material (unknown for a general section)
   double mass_per_length = 0;   // rho A
   double rotary_inertia[3] = {0, 0, 0};  // rho J, rho I1, rho I2 per length (about d1, d2, d3)
   bool consistent_mass = false; // consistent translational mass (rotational is always lumped)
@@ -58,6 +59,7 @@ class ReissnerBeamElement final : public Element {
 
   OutputGeometry output(const StateView& state) const override;
   ContactSurface contact_surface() const override;
+  ContactMaterial contact_material() const override { return props_.contact_material; }
 
   // Stress-free length of element `cell` at time t.
   double reference_length(int cell, double t) const;

@@ -69,6 +69,7 @@ std::unique_ptr<Element> make_beam(const ElementArgs& args) {
     const double A = std::numbers::pi * r * r, I = std::numbers::pi * std::pow(r, 4) / 4, J = 2 * I;
     b.stiffness = {E * A, G * J, E * I, E * I, kappa * G * A};
     b.contact_radius = r;
+    b.contact_material = {E, nu};
     b.mass_per_length = rho * A;
     b.rotary_inertia[0] = rho * J;
     b.rotary_inertia[1] = b.rotary_inertia[2] = rho * I;
@@ -78,6 +79,7 @@ std::unique_ptr<Element> make_beam(const ElementArgs& args) {
     b.stiffness = {p.real("section.EA"), p.real("section.GJ"), p.real("section.EI1"), p.real("section.EI2"),
                    p.has("section.kGA") ? p.real("section.kGA") : 0.0};
     b.contact_radius = p.has("section.r") ? p.real("section.r") : 0.0;
+    if (p.has("material.E")) b.contact_material = {p.real("material.E"), p.real("material.nu")};
     b.mass_per_length = p.real("section.rhoA");
     b.rotary_inertia[0] = 2 * p.real("section.rhoI");
     b.rotary_inertia[1] = b.rotary_inertia[2] = p.real("section.rhoI");

@@ -32,6 +32,7 @@ class TrussElement final : public Element {
 
   OutputGeometry output(const StateView& state) const override;
   ContactSurface contact_surface() const override;
+  ContactMaterial contact_material() const override { return {props_.youngs_modulus, ContactMaterial{}.nu}; }
 
   // l(t)², the square of the growth factor: bar c's stress-free length² at time t is
   // l(t)² · mesh_length2_[c]. Throws Error if l(t) <= 0.

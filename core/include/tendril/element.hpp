@@ -1,6 +1,7 @@
 #pragma once
 // An Element is one body: a set of finite elements of one kind evaluated in one loop.
 #include <array>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -53,6 +54,14 @@ struct ContactSurface {
   }
 };
 
+// What a contact law needs of a body's material (Hertz's effective modulus and Mindlin's
+// shear modulus): Young's modulus and Poisson's ratio of its surface. NaN where the element
+// does not know (a beam given by section stiffnesses has no E; a bar has no Poisson's ratio).
+struct ContactMaterial {
+  double E = std::numeric_limits<double>::quiet_NaN();
+  double nu = std::numeric_limits<double>::quiet_NaN();
+};
+
 struct ElementArgs {
   const Params& params;
   const Mesh& mesh;
@@ -82,6 +91,9 @@ class Element : public Contribution {
   virtual OutputGeometry output(const StateView& state) const;
   // The body's contact surface (topology; called when a contact model is built). Default: none.
   virtual ContactSurface contact_surface() const { return {}; }
+  // The material of that surface, for contact laws when a scene does not give one. Default:
+  // unknown (both NaN).
+  virtual ContactMaterial contact_material() const { return {}; }
 
  protected:
   explicit Element(const ElementArgs& args) : mesh_(args.mesh), first_node_(args.first_node) {}
