@@ -1,13 +1,13 @@
 # The hertz_coulomb contact plugin: Hertz–Kelvin–Voigt normal law and Coulomb stick–slip
 # friction between capsules (beam centre lines with a radius) and sheet triangles (middle
-# surface with a thickness). The geometry and the laws are a static library, so the unit tests
-# call them directly.
+# surface with a thickness). The geometry is a static library, so the unit tests call it
+# directly; the point laws (Hertz, Kelvin–Voigt, Coulomb) are the shared contact/law.
 add_library(hertz_coulomb_impl STATIC
   segment_distance.cpp point_triangle.cpp primitive_distance.cpp distance_derivatives.cpp
-  hertz.cpp kelvin_voigt.cpp friction.cpp contact_energy.cpp pair_contact.cpp
+  hertz.cpp contact_energy.cpp pair_contact.cpp
   bvh.cpp self_exclusion.cpp candidate_search.cpp contact_area.cpp ccd.cpp)
 target_include_directories(hertz_coulomb_impl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hertz_coulomb_impl PUBLIC Eigen3::Eigen)
+target_link_libraries(hertz_coulomb_impl PUBLIC tendril_contact_law Eigen3::Eigen)
 set_target_properties(hertz_coulomb_impl PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
 tendril_add_plugin(hertz_coulomb

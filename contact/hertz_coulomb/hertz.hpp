@@ -1,23 +1,21 @@
 #pragma once
-// Hertz's elastic normal law for one contact point (Johnson, Contact Mechanics, 1985, ch. 4):
-//   F = k delta^(3/2),  energy (2/5) k delta^(5/2),  dF/ddelta = (3/2) k delta^(1/2),
-//   k = 4/3 E* sqrt(R*),  1/E* = (1 - nu_a^2)/E_a + (1 - nu_b^2)/E_b.
-// The effective radius R* per pair type is a modelling choice, documented in README.md.
+// Hertz's normal law for hertz_coulomb: the point law itself is the shared contact law
+// (contact/law, also used by plugins/rigid_cavity); what is this plugin's own is the effective
+// radius R* of each pair type, a modelling choice documented in README.md.
+#include <contact_law/hertz.hpp>
+
 namespace tendril::hertz_coulomb {
 
-struct Elastic {
-  double E = 0;   // Young's modulus
-  double nu = 0;  // Poisson's ratio
-};
+using contact_law::contact_radius;
+using contact_law::effective_modulus;
+using contact_law::effective_shear_modulus;
+using contact_law::Elastic;
+using contact_law::hertz;
+using contact_law::hertz_constant;
+using contact_law::HertzResponse;
+using contact_law::mindlin_tangential_stiffness;
 
 enum class PairType { capsule_capsule, capsule_sheet, sheet_sheet };
-
-// 1/E* = (1 - nu_a^2)/E_a + (1 - nu_b^2)/E_b (an infinite E is a rigid body).
-double effective_modulus(const Elastic& a, const Elastic& b);
-
-// Mindlin's effective shear modulus, 1/G* = (2 - nu_a)/G_a + (2 - nu_b)/G_b with G = E/(2(1+nu))
-// (Johnson 1985, eq. 7.27), for the tangential stiffness of a Hertz contact.
-double effective_shear_modulus(const Elastic& a, const Elastic& b);
 
 // R* of a pair. size_a, size_b: the capsule's radius r or the sheet's thickness h of each side
 // (for capsule_sheet, a is the capsule and b the sheet).
@@ -25,21 +23,5 @@ double effective_shear_modulus(const Elastic& a, const Elastic& b);
 //   capsule-sheet:   cylinder on a plate, R* = r (the capsule's cross-section on a flat sheet)
 //   sheet-sheet:     crossed cylinders of the half thicknesses, R* = sqrt(h_a h_b) / 2
 double effective_radius(PairType type, double size_a, double size_b);
-
-// k = 4/3 E* sqrt(R*).
-double hertz_constant(double effective_modulus, double effective_radius);
-
-struct HertzResponse {
-  double energy = 0;     // (2/5) k delta^(5/2)
-  double force = 0;      // k delta^(3/2), repulsive
-  double stiffness = 0;  // dF/ddelta = (3/2) k delta^(1/2)
-};
-
-// Zero for delta <= 0 (no contact).
-HertzResponse hertz(double k, double delta);
-
-// Contact radius a = sqrt(R* delta) and Mindlin's tangential stiffness k_t = 8 G* a.
-double contact_radius(double effective_radius, double delta);
-double mindlin_tangential_stiffness(double effective_shear_modulus, double effective_radius, double delta);
 
 }  // namespace tendril::hertz_coulomb

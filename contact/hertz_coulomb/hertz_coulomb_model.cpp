@@ -5,6 +5,8 @@
 
 #include <tendril/error.hpp>
 
+#include <contact_law/body_materials.hpp>
+
 #include "contact_area.hpp"
 
 namespace tendril::hertz_coulomb {
@@ -39,21 +41,11 @@ class MassSink final : public LocalSink {
   std::vector<double>& mass_;
 };
 
-std::vector<double> values_per_body(const Params& p, const std::string& key, std::size_t bodies) {
-  const std::vector<double>& v = p.reals(key);
-  if (v.size() == 1) return std::vector<double>(bodies, v[0]);
-  if (v.size() != bodies)
-    throw InputError(p.where(key), "'" + key + "' needs one value, or one per body (" + std::to_string(bodies) + ")");
-  return v;
-}
-
 }  // namespace
 
 HertzCoulomb::HertzCoulomb(const InteractionArgs& a) : bodies_(a.bodies), geometry_(a.bodies) {
   const Params& p = a.params;
-  const auto E = values_per_body(p, "material.E", bodies_.size());
-  const auto nu = values_per_body(p, "material.nu", bodies_.size());
-  for (std::size_t b = 0; b < bodies_.size(); ++b) material_.push_back({E[b], nu[b]});
+  material_ = contact_law::body_materials(p, bodies_);  // the scene's, else the elements'
   mu_ = {p.real("friction.mu_s"), p.has("friction.mu_d") ? p.real("friction.mu_d") : 0.9 * p.real("friction.mu_s")};
   if (mu_.mu_d > mu_.mu_s) throw InputError(p.where("friction.mu_d"), "friction.mu_d must not exceed friction.mu_s");
   tangent_ = p.string("friction.tangent") == "exact" ? FrictionTangent::exact : FrictionTangent::lagged;

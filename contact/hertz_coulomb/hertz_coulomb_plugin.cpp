@@ -6,8 +6,8 @@ namespace {
 
 void register_types(tendril::Registry& r) {
   tendril::Schema s;
-  s.add("material.E", tendril::ParamType::RealList, "Pa", "Young's modulus of each body's contact surface (one value, or one per body in `bodies` order)").required();
-  s.add("material.nu", tendril::ParamType::RealList, "-", "Poisson's ratio of each body (one value, or one per body)").defaults(std::vector<double>{1.0 / 3.0});
+  s.add("material.E", tendril::ParamType::RealList, "Pa", "Young's modulus of each body's contact surface (one value, or one per body in `bodies` order; default: each body's own material)").optional();
+  s.add("material.nu", tendril::ParamType::RealList, "-", "Poisson's ratio of each body (one value, or one per body; with the bodies' own material, used where the element has none)").defaults(std::vector<double>{1.0 / 3.0});
   s.boolean("pairs.filament_filament", "search capsule–capsule pairs (between filaments and self contact)").defaults(true);
   s.boolean("pairs.filament_sheet", "search capsule–sheet-triangle pairs").defaults(true);
   s.boolean("pairs.sheet_sheet", "search sheet-triangle pairs (between sheets and self contact)").defaults(true);

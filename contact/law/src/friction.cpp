@@ -1,8 +1,8 @@
-#include "friction.hpp"
+#include "contact_law/friction.hpp"
 
 #include <cmath>
 
-namespace tendril::hertz_coulomb {
+namespace tendril::contact_law {
 namespace {
 
 // The return mapping given the tangent-plane projection P and the normal force; the tangent
@@ -46,6 +46,12 @@ Mapped return_map(const FrictionCoefficients& mu, double normal_force, double k_
 
 }  // namespace
 
+void append_history(const FrictionHistory& h, std::vector<double>& out) {
+  out.insert(out.end(), {h.anchor.x(), h.anchor.y(), h.anchor.z(), h.sliding ? 1.0 : 0.0});
+}
+
+FrictionHistory read_history(const double* v) { return {Vec3(v[0], v[1], v[2]), v[3] != 0}; }
+
 FrictionResult friction_lagged(const FrictionCoefficients& mu, const FrictionLag& lag, const FrictionHistory& old,
                                const Vec3& x) {
   const Mat3 P = Mat3::Identity() - lag.normal * lag.normal.transpose();
@@ -82,4 +88,4 @@ FrictionResult friction_exact(const FrictionCoefficients& mu, double stiffness, 
   return r;
 }
 
-}  // namespace tendril::hertz_coulomb
+}  // namespace tendril::contact_law

@@ -1,10 +1,10 @@
-#include "kelvin_voigt.hpp"
+#include "contact_law/kelvin_voigt.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-namespace tendril::hertz_coulomb {
+namespace tendril::contact_law {
 
 Damping no_damping() { return {}; }
 
@@ -93,4 +93,4 @@ double restitution_alpha(double e) {
   return 0.5 * (lo + hi);
 }
 
-}  // namespace tendril::hertz_coulomb
+}  // namespace tendril::contact_law

@@ -1,0 +1,76 @@
+#pragma once
+// Coulomb stick–slip friction at one contact point, with a stick anchor (Wriggers,
+// Computational Contact Mechanics, 2006, ch. 5: penalty regularisation, return mapping).
+//
+// x is the relative position p_a - p_b of the contact's two body points; the anchor is the
+// value of x at which the tangential spring is unstretched. The elastic slip is
+// u = P (x - anchor), P = I - n n^T the projection on the tangent plane, and
+//   trial force  f = -k_t u;
+//   stick while |f| <= mu F_n, with mu = mu_s from stick and mu_d while sliding;
+//   otherwise slip: f = -mu_d F_n u/|u|, and the anchor moves (return mapping) so that
+//   |k_t u| = mu_d F_n; the energy dissipated is mu_d F_n times the anchor's travel.
+// The force acts on body a; body b receives -f.
+//
+// Two tangents. Lagged (the default): n, F_n and k_t are fixed at the step's beginning, so f
+// derives from a potential in x (1/2 k_t |u|^2 in stick, mu_d F_n |u| in slip) and its tangent
+// df/dx is symmetric. Exact: n = x/|x| and F_n = F_n(|x|) follow the current state; the tangent is
+// then not symmetric.
+#include <functional>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace tendril::contact_law {
+
+using Vec3 = Eigen::Vector3d;
+using Mat3 = Eigen::Matrix3d;
+
+struct FrictionCoefficients {
+  double mu_s = 0;
+  double mu_d = 0;
+  static FrictionCoefficients from_static(double mu_s, double ratio = 0.9) { return {mu_s, ratio * mu_s}; }
+};
+
+// What a contact remembers between steps (committed on accept, restored on reject).
+struct FrictionHistory {
+  Vec3 anchor = Vec3::Zero();
+  bool sliding = false;  // slipped in the last accepted step: mu_d applies
+};
+
+// A new contact starts stuck at its current relative position.
+inline FrictionHistory new_contact(const Vec3& x) { return {x, false}; }
+
+// A history as plain numbers for checkpoints: anchor x y z, sliding (0 or 1). Exact: the
+// doubles are stored as they are, so a resumed run continues to the bit.
+inline constexpr int history_values = 4;
+void append_history(const FrictionHistory& h, std::vector<double>& out);
+FrictionHistory read_history(const double* values);  // history_values numbers
+
+// Fixed at the beginning of a step.
+struct FrictionLag {
+  Vec3 normal = Vec3::UnitZ();
+  double normal_force = 0;  // F_n, lagged
+  double stiffness = 0;     // k_t
+};
+
+struct FrictionResult {
+  Vec3 force = Vec3::Zero();     // on body a
+  Mat3 tangent = Mat3::Zero();   // d force / d x
+  FrictionHistory next;          // trial history (commit if the step is accepted)
+  bool slipping = false;
+  double slip = 0;               // anchor travel in this update
+  double dissipated = 0;         // mu_d F_n * slip
+};
+
+FrictionResult friction_lagged(const FrictionCoefficients& mu, const FrictionLag& lag, const FrictionHistory& old,
+                               const Vec3& x);
+
+// Current normal n = x/|x| and normal force F_n(d) with d = |x|, dF_n/dd; k_t stays lagged.
+struct NormalOfDistance {
+  double force = 0;
+  double d_distance = 0;  // dF_n / d|x|
+};
+FrictionResult friction_exact(const FrictionCoefficients& mu, double stiffness, const FrictionHistory& old,
+                              const Vec3& x, const std::function<NormalOfDistance(double)>& normal_force);
+
+}  // namespace tendril::contact_law
