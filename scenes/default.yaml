@@ -31,7 +31,7 @@ bodies:
       - {nodes: [48, 112], force: [0, 0, -1.0e-3], scale: {type: exponential, amplitude: 1, rate: -10}}
 
 interactions:
-  - {type: rigid_cavity, radius: 0.010, wall: {E: 1.0e9}}   # wall radius R (m), Hertz contact
+  - {type: rigid_cavity, radius: 0.010}   # wall radius R (m); Hertz contact of the ring's material on a rigid wall
 
 integrator:
   type: static

@@ -27,7 +27,6 @@ interactions:
   - type: rigid_cavity
     radius: 0.010                               # R0 (m)
     radius_scale: {type: linear, value0: 1, slope: -0.5}   # R(t) / R0
-    wall: {E: 1.0e9}
 
 integrator:
   type: static

@@ -1,1 +1,5 @@
-tendril_add_plugin(rigid_cavity SOURCES rigid_cavity.cpp rigid_cavity_plugin.cpp TYPES "interaction rigid_cavity")
+# The rigid wall (sphere or plane) with the shared point-contact law of contact/law.
+tendril_add_plugin(rigid_cavity
+  SOURCES rigid_cavity.cpp wall_shapes.cpp point_masses.cpp rigid_cavity_plugin.cpp
+  TYPES "interaction rigid_cavity"
+  LIBRARIES tendril_contact_law Eigen3::Eigen)

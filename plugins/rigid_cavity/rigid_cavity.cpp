@@ -2,25 +2,55 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+
+#include <tendril/error.hpp>
+
+#include <contact_law/body_materials.hpp>
+
+#include "point_masses.hpp"
 
 namespace tendril::cavity {
+namespace {
 
-WallLaw hertz_wall(double k, double delta) {
-  if (delta <= 0) return {0, 0, 0};
-  const double s = std::sqrt(delta);
-  return {0.4 * k * delta * delta * s, k * delta * s, 1.5 * k * s};
-}
+Vec3 vec3(const std::vector<double>& v) { return {v[0], v[1], v[2]}; }
+
+}  // namespace
 
 RigidCavity::RigidCavity(const InteractionArgs& a) : bodies_(a.bodies) {
-  const auto& c = a.params.reals("center");
-  for (int k = 0; k < 3; ++k) center_[k] = c[k];
-  R_ = a.params.real("radius");
-  scale_ = a.params.time_function("radius_scale");
-  if (a.params.has("stiffness")) k_given_ = a.params.real("stiffness");
-  if (a.params.has("wall.E")) E_ = a.params.real("wall.E");
-  nu_ = a.params.real("wall.nu");
-  if (k_given_ == 0 && E_ == 0)
-    throw InputError(a.params.origin(), "give either 'stiffness' (N/m^1.5) or the Hertz modulus 'wall.E' (Pa) of the cavity contact");
+  const Params& p = a.params;
+  plane_ = p.string("shape") == "plane";
+  if (plane_) {
+    const Vec3 n = vec3(p.reals("plane.normal"));
+    if (!(n.norm() > 0)) throw InputError(p.where("plane.normal"), "plane.normal must not be zero");
+    double su = 0, sv = 0;
+    if (p.has("plane.size")) su = p.reals("plane.size")[0], sv = p.reals("plane.size")[1];
+    if (p.has("plane.size") && !(su > 0 && sv > 0)) throw InputError(p.where("plane.size"), "plane.size needs two positive side lengths");
+    wall_plane_ = make_plane(vec3(p.reals("plane.point")), n, su, sv, p.has("plane.axis") ? vec3(p.reals("plane.axis")) : Vec3::Zero());
+  } else {
+    if (!p.has("radius")) throw InputError(p.origin(), "a spherical cavity (shape: sphere) needs 'radius'");
+    sphere_.center = vec3(p.reals("center"));
+    R_ = p.real("radius");
+  }
+  scale_ = p.time_function("radius_scale");
+
+  contact_law::FrictionCoefficients mu{p.real("friction.mu_s"),
+                                       p.has("friction.mu_d") ? p.real("friction.mu_d") : 0.9 * p.real("friction.mu_s")};
+  if (mu.mu_d > mu.mu_s) throw InputError(p.where("friction.mu_d"), "friction.mu_d must not exceed friction.mu_s");
+  contact_law::Damping damping;
+  if (p.has("damping.restitution") && p.has("damping.coefficient"))
+    throw InputError(p.where("damping.coefficient"), "give either damping.restitution or damping.coefficient");
+  if (p.has("damping.restitution")) damping = contact_law::damping_restitution(p.real("damping.restitution"));
+  if (p.has("damping.coefficient")) damping = contact_law::damping_coefficient(p.real("damping.coefficient"));
+
+  // The materials: the scene's or the bodies' own. A given Hertz constant needs none unless
+  // friction asks for Mindlin's shear stiffness.
+  const bool k_given = p.has("stiffness");
+  std::vector<contact_law::Elastic> material;
+  if (!k_given || mu.mu_s > 0) material = contact_law::body_materials(p, bodies_);
+  const contact_law::Elastic wall{p.has("wall.E") ? p.real("wall.E") : std::numeric_limits<double>::infinity(),
+                                  p.real("wall.nu")};
+
   // Every vertex of the bodies' contact surfaces (a beam node; a shell node's limit point) is a
   // sphere of the largest radius (or half thickness) of the primitives it belongs to. A body
   // without a contact surface contributes its nodes' points with radius 0.
@@ -33,7 +63,13 @@ RigidCavity::RigidCavity(const InteractionArgs& a) : bodies_(a.bodies) {
     for (const NodeWeight& nw : terms) nodes.push_back(nw.node), w.push_back(nw.weight);
     groups_.add(nodes.data(), int(nodes.size()));
     weights_.push_back(std::move(w));
-    radius_.push_back(radius);
+    PointLaw law;
+    if (!material.empty()) law = contact_law::make_point_law(material[body], wall, radius, damping, 0.0, mu);
+    law.radius = law.effective_radius = radius;
+    law.damping = damping;
+    law.mu = mu;
+    if (k_given) law.k = p.real("stiffness");
+    laws_.push_back(law);
   };
   for (const auto& b : bodies_) {
     vertex = 0;
@@ -51,85 +87,168 @@ RigidCavity::RigidCavity(const InteractionArgs& a) : bodies_(a.bodies) {
       add_point(std::vector<NodeWeight>(s.vertex_terms.begin() + s.vertex_offset[v], s.vertex_terms.begin() + s.vertex_offset[v + 1]), r[v]);
     ++body;
   }
+  lag_.assign(groups_.size(), PointLag{});
+  history_.assign(groups_.size(), FrictionHistory{});
 }
 
-double RigidCavity::stiffness_for(double r) const {
-  if (k_given_ > 0) return k_given_;
-  const double Estar = E_ / (1 - nu_ * nu_);
-  return 4.0 / 3.0 * Estar * std::sqrt(std::max(r, 1e-300));
+bool RigidCavity::conservative() const {
+  return laws_.empty() || (laws_[0].mu.mu_s == 0 && laws_[0].damping.kind == contact_law::Damping::Kind::none);
+}
+
+Vec3 RigidCavity::point(const StateView& s, int g) const {
+  const int* nodes = groups_.group(g);
+  const int count = groups_.group_size(g);
+  Vec3 x = Vec3::Zero();
+  for (int k = 0; k < count; ++k) x += weights_[g][k] * Vec3(s.pos(nodes[k]));
+  return x;
+}
+
+bool RigidCavity::velocity(const StateView& s, int g, Vec3& v) const {
+  if (!s.v) return false;
+  const int* nodes = groups_.group(g);
+  const int count = groups_.group_size(g);
+  v.setZero();
+  for (int k = 0; k < count; ++k) v += weights_[g][k] * Vec3(s.vel(nodes[k]));
+  return true;
+}
+
+bool RigidCavity::wall_distance(double t, const Vec3& x, contact_law::SurfaceDistance& d) const {
+  return plane_ ? distance(wall_plane_, x, d) : distance(sphere_, R_ * scale_->value(t), x, d);
+}
+
+PointResult RigidCavity::result_at(const StateView& s, int g) const {
+  const Vec3 x = point(s, g);
+  contact_law::SurfaceDistance d;
+  if (!wall_distance(s.t, x, d)) return {};
+  Vec3 v;
+  const bool moving = velocity(s, g, v);
+  return contact_law::evaluate_point(laws_[g], lag_[g], history_[g], x, d, moving ? &v : nullptr);
+}
+
+void RigidCavity::begin_step(const StateView& s, const StepContext&) {
+  if (!masses_known_ && !laws_.empty() && laws_[0].damping.kind == contact_law::Damping::Kind::restitution) {
+    const std::vector<double> m = node_masses(bodies_, s);
+    for (int g = 0; g < groups_.size(); ++g) {
+      double mass = 0;
+      for (int k = 0; k < groups_.group_size(g); ++k) mass += weights_[g][k] * m[groups_.group(g)[k]];
+      laws_[g].effective_mass = mass;
+    }
+  }
+  masses_known_ = true;
+  for (int g = 0; g < groups_.size(); ++g) {
+    const Vec3 x = point(s, g);
+    contact_law::SurfaceDistance d;
+    Vec3 v;
+    const bool moving = velocity(s, g, v);
+    lag_[g] = wall_distance(s.t, x, d) ? contact_law::begin_point_step(laws_[g], d, moving ? &v : nullptr) : PointLag{};
+    const auto it = committed_.find(g);
+    history_[g] = it == committed_.end() ? contact_law::new_contact(x) : it->second;
+  }
 }
 
 void RigidCavity::evaluate(const StateView& s, LocalSink& sink) {
-  const double R = R_ * scale_->value(s.t);
   std::vector<double> f, K;
   std::vector<int> offset;
   for (int g = 0; g < groups_.size(); ++g) {
+    const PointResult r = result_at(s, g);
+    if (!r.active && !r.friction_evaluated) continue;
+    friction_evaluations_ += r.friction_evaluated;
     const int* nodes = groups_.group(g);
     const int count = groups_.group_size(g);
     const std::vector<double>& w = weights_[g];
-    double x[3];
-    const double delta = overlap(s, g, R, x);
-    const double d[3] = {x[0] - center_[0], x[1] - center_[1], x[2] - center_[2]};
-    const double rho = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-    if (delta <= 0 || rho == 0) continue;
-    const WallLaw law = hertz_wall(stiffness_for(radius_[g]), delta);
-    const double n[3] = {d[0] / rho, d[1] / rho, d[2] / rho};
-    // Local DOFs node by node; only the translations of the point's nodes see the wall.
+    // Local DOFs node by node; only the translations of the point's nodes see the wall. The
+    // internal force is minus the wall's force on the point, g_k = -w_k F, and the tangent
+    // K_kl = w_k w_l (-dF/dx).
     offset.assign(count + 1, 0);
     for (int k = 0; k < count; ++k) offset[k + 1] = offset[k] + s.dofs(nodes[k]);
     const int m = offset[count];
     f.assign(m, 0.0);
     K.assign(std::size_t(m) * m, 0.0);
-    // At the point: g = E'(delta) n,  K = E'' n n^T + (E' / rho) (I - n n^T); to the nodes
-    // with the point's weights, g_k = w_k g and K_kl = w_k w_l K.
-    double Kp[3][3];
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) Kp[i][j] = law.second * n[i] * n[j] + law.first / rho * ((i == j) - n[i] * n[j]);
     for (int k = 0; k < count; ++k) {
-      for (int i = 0; i < 3; ++i) f[offset[k] + i] = w[k] * law.first * n[i];
+      for (int i = 0; i < 3; ++i) f[offset[k] + i] = -w[k] * r.force[i];
       for (int l = 0; l < count; ++l)
         for (int i = 0; i < 3; ++i)
-          for (int j = 0; j < 3; ++j) K[std::size_t(offset[k] + i) * m + offset[l] + j] = w[k] * w[l] * Kp[i][j];
+          for (int j = 0; j < 3; ++j) K[std::size_t(offset[k] + i) * m + offset[l] + j] = w[k] * w[l] * r.stiffness(i, j);
     }
-    sink.add_energy(0, law.energy);
+    sink.add_energy(0, r.energy);
     sink.add(g, sink.request().force ? f.data() : nullptr, sink.request().tangent ? K.data() : nullptr);
   }
 }
 
-double RigidCavity::overlap(const StateView& s, int g, double R, double x[3]) const {
-  const int* nodes = groups_.group(g);
-  const int count = groups_.group_size(g);
-  const std::vector<double>& w = weights_[g];
-  x[0] = x[1] = x[2] = 0.0;
-  for (int k = 0; k < count; ++k)
-    for (int i = 0; i < 3; ++i) x[i] += w[k] * s.pos(nodes[k])[i];
-  const double d[3] = {x[0] - center_[0], x[1] - center_[1], x[2] - center_[2]};
-  return std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) + radius_[g] - R;
+void RigidCavity::accept_step(const StateView& s) {
+  // The trial anchors and dissipation of the accepted state itself.
+  std::map<int, FrictionHistory> next;
+  double friction = 0, damping_power = 0;
+  for (int g = 0; g < groups_.size(); ++g) {
+    const PointResult r = result_at(s, g);
+    if (!r.active && !r.friction_evaluated) continue;
+    // A point that touched down in this step starts stuck where it touched.
+    next[g] = r.friction_evaluated ? r.friction.next : contact_law::new_contact(point(s, g));
+    friction += r.friction.dissipated;
+    damping_power += r.damping_power;
+  }
+  committed_ = std::move(next);
+  dissipated_friction_ += friction;
+  dissipated_damping_ += damping_power * s.dt;
+}
+
+std::vector<double> RigidCavity::save_history() const {
+  std::vector<double> h = {dissipated_friction_, dissipated_damping_, double(committed_.size())};
+  for (const auto& [g, history] : committed_) {
+    h.push_back(double(g));
+    contact_law::append_history(history, h);
+  }
+  return h;
+}
+
+void RigidCavity::load_history(const std::vector<double>& h) {
+  committed_.clear();
+  if (h.empty()) {
+    dissipated_friction_ = dissipated_damping_ = 0;
+    return;
+  }
+  dissipated_friction_ = h[0];
+  dissipated_damping_ = h[1];
+  const std::size_t n = std::size_t(h[2]);
+  for (std::size_t k = 0, o = 3; k < n; ++k, o += 1 + contact_law::history_values)
+    committed_[int(h[o])] = contact_law::read_history(h.data() + o + 1);
 }
 
 std::vector<std::pair<std::string, double>> RigidCavity::quantities(const StateView& s) const {
-  const double R = R_ * scale_->value(s.t);
-  int contacts = 0;
-  double x[3];
-  for (int g = 0; g < groups_.size(); ++g) contacts += overlap(s, g, R, x) > 0;
-  return {{"contacts", double(contacts)}};
+  double contacts = 0, stick = 0, slip = 0, energy = 0;
+  for (int g = 0; g < groups_.size(); ++g) {
+    const PointResult r = result_at(s, g);
+    if (r.active) contacts += 1, energy += r.energy;
+    if (r.friction_evaluated) (r.friction.slipping ? slip : stick) += 1;
+  }
+  return {{"contacts", contacts},
+          {"stick", stick},
+          {"slip", slip},
+          {"contact_energy", energy},
+          {"dissipated_friction", dissipated_friction_},
+          {"dissipated_damping", dissipated_damping_},
+          {"friction_evaluations", double(friction_evaluations_)}};
 }
 
 std::vector<ContactRecord> RigidCavity::contacts(const StateView& s) const {
-  const double R = R_ * scale_->value(s.t);
   std::vector<ContactRecord> out;
   for (int g = 0; g < groups_.size(); ++g) {
-    double x[3];
-    const double delta = overlap(s, g, R, x);
-    const double d[3] = {x[0] - center_[0], x[1] - center_[1], x[2] - center_[2]};
-    const double rho = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-    if (delta <= 0 || rho == 0) continue;
+    const Vec3 x = point(s, g);
+    contact_law::SurfaceDistance d;
+    if (!wall_distance(s.t, x, d)) continue;
+    const PointResult r = result_at(s, g);
+    if (!r.active) continue;
     ContactRecord c;
     c.body_a = group_body_[g];
     c.primitive_a = group_vertex_[g];
-    for (int i = 0; i < 3; ++i) c.point[i] = x[i], c.normal[i] = d[i] / rho;  // towards the wall
-    c.gap = -delta;
-    c.normal_force = hertz_wall(stiffness_for(radius_[g]), delta).first;
+    for (int i = 0; i < 3; ++i) {
+      c.point[i] = x[i];
+      c.normal[i] = -d.normal[i];  // towards the wall
+      c.tangential_force[i] = r.friction.force[i];
+    }
+    c.gap = -r.delta;
+    c.normal_force = r.normal_force;
+    c.slipping = r.friction.slipping;
     out.push_back(c);
   }
   return out;

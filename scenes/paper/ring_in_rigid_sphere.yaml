@@ -35,7 +35,7 @@ bodies:
       - {nodes: ["${rint(resolution / 4)}"], fix: [uz]}
 
 interactions:
-  - {type: rigid_cavity, radius: "${R}", wall: {E: "${E_f}", nu: "${nu_f}"}}   # Hertz contact with the wall
+  - {type: rigid_cavity, radius: "${R}"}   # Hertz contact of the filament's material with a rigid wall
 
 integrator:
   type: static

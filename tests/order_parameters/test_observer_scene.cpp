@@ -70,7 +70,7 @@ std::string scene(const std::string& observer) {
       - {nodes: [32], fix: [uy]}
       - {nodes: [16], fix: [uz]}
 interactions:
-  - {type: rigid_cavity, radius: 0.010, wall: {E: 1.0e9}}
+  - {type: rigid_cavity, radius: 0.010}
 integrator:
   type: static
   method: arc_length

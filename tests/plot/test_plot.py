@@ -22,7 +22,7 @@ SCENE = """bodies:
       - {nodes: [32], fix: [uy]}
       - {nodes: [16], fix: [uz]}
 interactions:
-  - {type: rigid_cavity, radius: 0.010, wall: {E: 1.0e9}}
+  - {type: rigid_cavity, radius: 0.010}
 integrator: {type: static, method: arc_length, load_rate: finite_difference, t_end: 0.25, steps: 25, max_steps: 2000}
 observers:
   - {type: order_parameters, every: 2, material: {E: 1.0e9}}

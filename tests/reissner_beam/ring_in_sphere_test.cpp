@@ -69,7 +69,7 @@ bodies:
       - {nodes: [16, 80], force: [0, 0, 1.0e-3], scale: {type: exponential, amplitude: 1, rate: -10}}
       - {nodes: [48, 112], force: [0, 0, -1.0e-3], scale: {type: exponential, amplitude: 1, rate: -10}}
 interactions:
-  - {type: rigid_cavity, radius: )" + tendril::format_double(R0) + R"(, radius_scale: )" + linear(shrink) + R"(, wall: {E: 1.0e9}}
+  - {type: rigid_cavity, radius: )" + tendril::format_double(R0) + R"(, radius_scale: )" + linear(shrink) + R"(}
 integrator: {type: static, method: arc_length, load_rate: finite_difference, t_end: 1.2, steps: 100,
              arc_length: {initial: 0.004}, max_increment: 0.05, max_steps: 5000}
 )";
