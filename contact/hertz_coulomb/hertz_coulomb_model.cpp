@@ -62,6 +62,10 @@ HertzCoulomb::HertzCoulomb(const InteractionArgs& a) : bodies_(a.bodies), geomet
   if (p.has("damping.restitution")) damping_ = damping_restitution(p.real("damping.restitution"));
   if (p.has("damping.coefficient")) damping_ = damping_coefficient(p.real("damping.coefficient"));
 
+  check_steps_ = p.boolean("admissibility.check");
+  step_rule_.max_penetration = p.real("admissibility.max_penetration");
+  step_rule_.tunnelling = p.boolean("admissibility.tunnelling");
+
   CapsuleSet capsules;
   SheetSet sheets;
   double min_size = INFINITY, max_radius = 0;
@@ -211,6 +215,25 @@ void HertzCoulomb::begin_step(const StateView& s, const StepContext& ctx) {
 bool HertzCoulomb::search_covers(const StateView& s) const {
   const std::vector<Vec3> x = vertex_positions(s.x);
   return search_->covers(x, x);
+}
+
+std::optional<std::string> HertzCoulomb::inadmissible(const StateView& committed, const StateView& trial) const {
+  if (!check_steps_) return std::nullopt;
+  const std::vector<Vec3> x0 = vertex_positions(committed.x), x1 = vertex_positions(trial.x);
+  const auto& segs = geometry_.segments();
+  const auto& tris = geometry_.triangles();
+  static const char* names[] = {"filament-filament", "filament-sheet", "sheet-sheet"};
+  for (const Candidate& c : candidates_) {
+    Vec3 a[max_pair_vertices], b[max_pair_vertices];
+    for (int k = 0; k < c.nv; ++k) a[k] = x0[c.vertices[k]], b[k] = x1[c.vertices[k]];
+    const double size_a = c.type == PairType::sheet_sheet ? tris[c.a].thickness : segs[c.a].radius;
+    const double size_b = c.type == PairType::capsule_capsule ? segs[c.b].radius : tris[c.b].thickness;
+    if (auto why = pair_inadmissible(c.type, a, b, c.law.offset, std::min(size_a, size_b), step_rule_))
+      return std::string(names[int(c.type)]) + " pair (" + (c.type == PairType::sheet_sheet ? "triangle " : "capsule ") +
+             std::to_string(c.a) + ", " + (c.type == PairType::capsule_capsule ? "capsule " : "triangle ") + std::to_string(c.b) +
+             "): " + *why;
+  }
+  return std::nullopt;
 }
 
 void HertzCoulomb::evaluate(const StateView& s, LocalSink& sink) {

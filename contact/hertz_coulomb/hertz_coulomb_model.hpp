@@ -11,6 +11,8 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <optional>
+#include <string>
 #include <tuple>
 #include <vector>
 
@@ -19,6 +21,7 @@
 
 #include "candidate_search.hpp"
 #include "pair_contact.hpp"
+#include "step_admissibility.hpp"
 
 namespace tendril::hertz_coulomb {
 
@@ -34,6 +37,9 @@ class HertzCoulomb final : public ContactModel {
   void evaluate(const StateView& state, LocalSink& sink) override;
   void begin_step(const StateView& committed, const StepContext& ctx) override;
   bool search_covers(const StateView& trial) const override;
+  // Refuses a trial in which a candidate pair penetrates too deep or passes through
+  // (step_admissibility.hpp); off with admissibility.check: false.
+  std::optional<std::string> inadmissible(const StateView& committed, const StateView& trial) const override;
   void accept_step(const StateView& trial) override;
   std::vector<double> save_history() const override;
   void load_history(const std::vector<double>& h) override;
@@ -72,6 +78,8 @@ class HertzCoulomb final : public ContactModel {
   FrictionCoefficients mu_;
   Damping damping_;
   FrictionTangent tangent_ = FrictionTangent::lagged;
+  bool check_steps_ = true;
+  StepRule step_rule_;
   std::map<std::tuple<int, int, int>, PairLaw> laws_;  // (type, body a, body b)
   std::vector<double> vertex_mass_;
   bool masses_known_ = false;

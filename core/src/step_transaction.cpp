@@ -26,6 +26,12 @@ bool StepTransaction::restart_if_outside_skin() {
   return true;
 }
 
+std::optional<std::string> StepTransaction::inadmissible() {
+  std::optional<std::string> why = run_.system().inadmissible_trial();
+  if (why) ++run_.stats().refused_steps;
+  return why;
+}
+
 void StepTransaction::accept() {
   run_.system().accept_step();
   open_ = false;

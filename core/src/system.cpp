@@ -530,6 +530,24 @@ bool System::search_covers_trial() const {
   return true;
 }
 
+std::optional<std::string> System::inadmissible_trial() const {
+  if (!in_step_) throw Error("inadmissible_trial: no open step");
+  const StateView trial = model_.view();
+  StateView committed = trial;
+  committed.x = start_.x.data();
+  committed.q = start_.q.data();
+  committed.v = start_.v.empty() ? nullptr : start_.v.data();
+  committed.a = start_.a.empty() ? nullptr : start_.a.data();
+  committed.t = start_.t;
+  committed.dt = start_.dt;
+  const auto contribs = model_.contributions();
+  const std::size_t nb = model_.bodies().size();
+  for (std::size_t c = 0; c < contribs.size(); ++c)
+    if (auto why = contribs[c]->inadmissible(committed, trial))
+      return (c < nb ? model_.bodies()[c].name : model_.interactions()[c - nb].name) + ": " + *why;
+  return std::nullopt;
+}
+
 void System::restart_step_with_sweep() {
   if (!in_step_) throw Error("restart_step_with_sweep: no open step");
   const std::vector<double> trial_x = model_.state().x;

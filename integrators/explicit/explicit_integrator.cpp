@@ -290,6 +290,7 @@ void ExplicitIntegrator::run(Run& run) {
     ex.accelerations(0.0, damping);
   }
 
+  const double dt_min = c.dt_min ? *c.dt_min : 1e-6 * h;  // refused steps are halved down to this
   dynamics::StopRule stop(c);
   const double t0 = model.state().t;
   StepInfo info;
@@ -313,7 +314,18 @@ void ExplicitIntegrator::run(Run& run) {
     std::vector<double> dq = ex.step(h_try, damping, false);
     while (transaction.restart_if_outside_skin()) dq = ex.step(h_try, damping, false);
     if (transaction.failed()) throw Error("explicit: the step at t = " + format_number(model.state().t) + " kept leaving the contact search's skin");
+    if (auto why = transaction.inadmissible()) {  // refused (contact too deep, tunnelling): half the step
+      transaction.reject();
+      ++run.stats().rejected_steps;
+      h = 0.5 * h_try;
+      run.log("explicit: step at t = " + format_number(model.state().t) + " (dt " + format_number(h_try) + ") refused: " + *why +
+              "; retrying with dt " + format_number(h));
+      if (h < dt_min) throw Error("explicit: the time step fell below dt_min = " + format_number(dt_min) + " at t = " +
+                                  format_number(model.state().t) + "; last refusal: " + *why);
+      continue;
+    }
     transaction.accept();
+    if (c.dt) h = std::min(2.0 * h, *c.dt);  // back to the fixed dt after a refusal
     ++accepted;
     ++run.stats().newton_iterations;  // one force evaluation per step
     const std::vector<double>& f1 = sys.external_force();

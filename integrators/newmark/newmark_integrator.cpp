@@ -100,6 +100,7 @@ void NewmarkIntegrator::run(Run& run) {
     do r = stepper.solve(sys.step_start(), h_try);
     while (r.converged && transaction.restart_if_outside_skin());
     if (transaction.failed()) r.converged = false, r.failure = "the solution kept leaving the contact search's skin";
+    if (r.converged) if (auto why = transaction.inadmissible()) r.converged = false, r.failure = *why;
     const bool too_inaccurate = r.converged && s_.adaptive && r.error > 1.0;
     if (!r.converged || too_inaccurate) {
       transaction.reject();

@@ -54,6 +54,7 @@ NewtonResult attempt_step(Run& run, Newton& newton, PathMethod& method, StepProg
     r.converged = false;
     r.failure = "the solution kept leaving the contact search's skin";
   }
+  if (r.converged) if (auto why = transaction.inadmissible()) r.converged = false, r.failure = *why;
   if (r.converged) transaction.accept();
   else transaction.reject();
   return r;

@@ -15,6 +15,10 @@
 //   search_covers(trial)    false when the trial state moved a primitive farther than the skin
 //                           from where the search saw it: the kernel then redoes the step with
 //                           a fresh search that also covers the trial positions.
+//   inadmissible(c, trial)  after a converged trial, before accept: a reason when the step must
+//                           be refused although it converged (a contact deeper than allowed, a
+//                           primitive that passed through another between c and trial); the
+//                           integrator then rejects it and retries a smaller step.
 //   accept_step(trial)      the last evaluated trial history becomes the committed one.
 //   (reject)                the kernel restores the state and load_history(committed): nothing
 //                           to do here, since the committed history was never changed.
@@ -22,6 +26,7 @@
 // save_history() returns the committed history (what a checkpoint stores); load_history()
 // replaces it. Both are exact (bit for bit).
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -72,6 +77,10 @@ class Contribution {
   // --- the step transaction (see the top of this file) ---
   virtual void begin_step(const StateView& /*committed*/, const StepContext&) {}
   virtual bool search_covers(const StateView& /*trial*/) const { return true; }
+  // Why the trial may not be accepted (none: it may). `committed` is the step's start.
+  virtual std::optional<std::string> inadmissible(const StateView& /*committed*/, const StateView& /*trial*/) const {
+    return std::nullopt;
+  }
   virtual void accept_step(const StateView& /*trial*/) {}
   virtual std::vector<double> save_history() const { return {}; }
   virtual void load_history(const std::vector<double>&) {}

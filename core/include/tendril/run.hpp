@@ -46,6 +46,7 @@ struct RunStats {
   int newton_iterations = 0;
   int factorizations = 0;
   int search_redos = 0;      // steps redone because a trial left a contact search's skin
+  int refused_steps = 0;     // converged trials refused as inadmissible (contact too deep, tunnelling)
   std::string stop_reason;
   RunOutcome outcome = RunOutcome::Running;  // set by the kernel when the run ends
 };

@@ -4,10 +4,14 @@
 //   StepTransaction step(run);                       // begin_step: search, pattern fixed
 //   Result r;
 //   do r = solve(); while (r.converged && step.restart_if_outside_skin());
+//   if (r.converged) if (auto why = step.inadmissible()) ok = false;   // refuse, retry smaller
 //   if (ok) step.accept(); else step.reject();       // reject restores to the bit
 //
 // A transaction left open (an exception, an early return) is rejected by the destructor, so
 // the model is never left between steps.
+#include <optional>
+#include <string>
+
 #include "tendril/run.hpp"
 
 namespace tendril {
@@ -25,6 +29,11 @@ class StepTransaction {
   // trial is taken as it is not (false is returned with failed() true): reject the step.
   bool restart_if_outside_skin();
   bool failed() const { return failed_; }
+  // After a converged trial that the search covers: why a contribution refuses it (a contact
+  // penetrating too deep, a primitive passing through another within the step; counted in
+  // RunStats::refused_steps), none when it may be accepted. The integrator then rejects the
+  // step and retries it smaller (a shorter dt, a smaller load increment).
+  std::optional<std::string> inadmissible();
   void accept();
   void reject();
 

@@ -3,6 +3,7 @@
 // over the free equations, dead loads, tangent-space updates, save/restore of the state.
 // Positions update additively, orientations multiplicatively (q <- exp(dtheta) q).
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -75,6 +76,9 @@ class System {
   // The trial left some search's skin: back to the committed state, and a fresh search that
   // also covers the motion to the trial positions. The step then starts over.
   void restart_step_with_sweep();
+  // After a converged trial: the first contribution's reason for refusing it (contribution.hpp,
+  // inadmissible), prefixed by its name; none when every contribution admits it.
+  std::optional<std::string> inadmissible_trial() const;
   // The trial state becomes the committed one (contributions' accept_step).
   void accept_step();
   // Back to the committed state and histories, bit for bit.
