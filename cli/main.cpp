@@ -60,6 +60,10 @@ void print_type(const tendril::TypeInfo& t) {
               std::cout << "[";
               for (std::size_t i = 0; i < v.size(); ++i) std::cout << (i ? ", " : "") << v[i];
               std::cout << "]";
+            } else if constexpr (std::is_same_v<T, std::vector<std::string>>) {
+              std::cout << "[";
+              for (std::size_t i = 0; i < v.size(); ++i) std::cout << (i ? ", " : "") << v[i];
+              std::cout << "]";
             } else std::cout << "(table)";
           },
           *s.default_value);

@@ -47,6 +47,20 @@ std::vector<double> values_per_body(const Params& p, const std::string& key, std
   return v;
 }
 
+// `pairs: [filament-sheet, ...]`, or the map of switches `pairs: {sheet_sheet: false}`.
+PairSelection pair_selection(const Params& p) {
+  const char* switches[] = {"pairs.filament_filament", "pairs.filament_sheet", "pairs.sheet_sheet"};
+  if (p.has("pairs")) {
+    for (const char* k : switches)
+      if (p.has(k)) throw InputError(p.where(k), "give 'pairs' either as a list of pair types or as a map of switches, not both");
+    const auto& list = p.strings("pairs");
+    auto listed = [&](const char* name) { return std::find(list.begin(), list.end(), name) != list.end(); };
+    return {listed("filament-filament"), listed("filament-sheet"), listed("sheet-sheet")};
+  }
+  auto on = [&](const char* k) { return !p.has(k) || p.boolean(k); };
+  return {on(switches[0]), on(switches[1]), on(switches[2])};
+}
+
 }  // namespace
 
 HertzCoulomb::HertzCoulomb(const InteractionArgs& a) : bodies_(a.bodies), geometry_(a.bodies) {
@@ -84,8 +98,7 @@ HertzCoulomb::HertzCoulomb(const InteractionArgs& a) : bodies_(a.bodies), geomet
     sheets.body.push_back(t.body);
     min_size = std::min(min_size, 0.5 * t.thickness);
   }
-  const PairSelection selection{p.boolean("pairs.filament_filament"), p.boolean("pairs.filament_sheet"),
-                                p.boolean("pairs.sheet_sheet")};
+  const PairSelection selection = pair_selection(p);
   const double skin = p.has("skin") ? p.real("skin") : (std::isfinite(min_size) ? 0.5 * min_size : 0.0);
   const double arclength = p.has("self_exclusion.arclength") ? p.real("self_exclusion.arclength") : 4 * max_radius;
   search_ = std::make_unique<CandidateSearch>(std::move(capsules), std::move(sheets), selection, skin);
@@ -366,6 +379,7 @@ std::vector<ContactRecord> HertzCoulomb::contacts(const StateView& s) const {
     r.gap = -result.delta;
     r.normal_force = result.normal_force;
     r.slipping = result.friction.slipping;
+    r.kind = int(c.type);  // 0 filament-filament, 1 filament-sheet, 2 sheet-sheet
     out.push_back(r);
   }
   return out;

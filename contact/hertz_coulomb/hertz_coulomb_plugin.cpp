@@ -8,9 +8,13 @@ void register_types(tendril::Registry& r) {
   tendril::Schema s;
   s.add("material.E", tendril::ParamType::RealList, "Pa", "Young's modulus of each body's contact surface (one value, or one per body in `bodies` order)").required();
   s.add("material.nu", tendril::ParamType::RealList, "-", "Poisson's ratio of each body (one value, or one per body)").defaults(std::vector<double>{1.0 / 3.0});
-  s.boolean("pairs.filament_filament", "search capsule–capsule pairs (between filaments and self contact)").defaults(true);
-  s.boolean("pairs.filament_sheet", "search capsule–sheet-triangle pairs").defaults(true);
-  s.boolean("pairs.sheet_sheet", "search sheet-triangle pairs (between sheets and self contact)").defaults(true);
+  s.add("pairs", tendril::ParamType::StringList, "", "the pair types searched (default: all three)")
+      .one_of({"filament-filament", "filament-sheet", "sheet-sheet"})
+      .optional();
+  // The earlier form, a map of switches (each true when left out); not together with the list.
+  s.boolean("pairs.filament_filament", "search capsule–capsule pairs (between filaments and self contact)").optional();
+  s.boolean("pairs.filament_sheet", "search capsule–sheet-triangle pairs").optional();
+  s.boolean("pairs.sheet_sheet", "search sheet-triangle pairs (between sheets and self contact)").optional();
   s.real("friction.mu_s", "-", "static Coulomb coefficient; 0 runs no friction").at_least(0).defaults(0.0);
   s.real("friction.mu_d", "-", "dynamic Coulomb coefficient (default 0.9 mu_s)").at_least(0).optional();
   s.string("friction.tangent", "lagged (symmetric, default) or exact (non-symmetric, needs solver lu)").one_of({"lagged", "exact"}).defaults(std::string("lagged"));

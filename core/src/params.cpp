@@ -17,6 +17,7 @@ const char* to_string(ParamType t) {
     case ParamType::IntegerList: return "list of integers";
     case ParamType::RealTable: return "table of reals";
     case ParamType::TimeFunction: return "time function";
+    case ParamType::StringList: return "list of strings";
   }
   return "?";
 }
@@ -107,6 +108,10 @@ TimeFunctionPtr Params::time_function(const std::string& n) const {
   const auto& v = get(n);
   if (auto p = std::get_if<double>(&v)) return make_constant(*p);
   return as<TimeFunctionPtr>(v, n, "time function");
+}
+
+const std::vector<std::string>& Params::strings(const std::string& n) const {
+  return as<std::vector<std::string>>(get(n), n, "list of strings");
 }
 
 SourceLocation Params::where(const std::string& name) const {

@@ -246,6 +246,22 @@ void read_value(const YAML::Node& n, const ParamSpec& s, const std::string& file
       out.set(s.name, t, where);
       return;
     }
+    case ParamType::StringList: {
+      if (!n.IsSequence()) return bad("expected a list of strings (" + describe(s) + ")");
+      std::vector<std::string> v;
+      for (std::size_t i = 0; i < n.size(); ++i) {
+        const std::string what = "entry " + std::to_string(i);
+        if (!n[i].IsScalar()) return problems.add(at(file, n[i], key), what + ": expected a string");
+        const std::string e = n[i].as<std::string>();
+        if (!s.choices.empty() && std::find(s.choices.begin(), s.choices.end(), e) == s.choices.end())
+          return problems.add(at(file, n[i], key), what + ": '" + e + "' is not allowed: must be " + s.range_text());
+        if (std::find(v.begin(), v.end(), e) != v.end())
+          return problems.add(at(file, n[i], key), what + ": '" + e + "' is listed twice");
+        v.push_back(e);
+      }
+      out.set(s.name, v, where);
+      return;
+    }
     case ParamType::TimeFunction: {
       auto f = read_time_function(n, file, key, problems);
       if (!f) return;
@@ -267,7 +283,9 @@ void walk(const YAML::Node& node, const Schema& schema, const std::set<std::stri
     const std::string pname = join(param_prefix, key);
     const std::string skey = join(scene_prefix, key);
     const YAML::Node value = it->second;
-    if (const ParamSpec* spec = schema.find(pname)) {
+    const ParamSpec* spec = schema.find(pname);
+    if (spec && value.IsMap() && schema.has_group(pname)) spec = nullptr;  // a key that is a value or a map of keys
+    if (spec) {
       seen.insert(pname);  // present, even if invalid: not also "missing"
       read_value(value, *spec, file, skey, out, problems);
     } else if (schema.has_group(pname)) {

@@ -4,6 +4,8 @@
 // no friction evaluation and no sheet–sheet search.
 #include <cmath>
 #include <filesystem>
+#include <map>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -15,7 +17,7 @@ namespace {
 
 const double r = 0.05, E = 1.0e7, nu = 0.3, F = 2.0;
 
-std::string scene() {
+std::string scene(const std::string& pairs = "{sheet_sheet: false}") {
   return R"(
 bodies:
   - name: lower
@@ -35,7 +37,7 @@ bodies:
     loads:
       - {all: true, force: [0, 0, -)" + tendril::format_double(F) + R"(], scale: {type: linear, slope: 1}}
 interactions:
-  - {type: hertz_coulomb, material: {E: [1.0e7], nu: [0.3]}, pairs: {sheet_sheet: false}}
+  - {type: hertz_coulomb, material: {E: [1.0e7], nu: [0.3]}, pairs: )" + pairs + R"(}
 integrator: {type: static, method: load, steps: 5, tolerance: 1e-12}
 # (The beams' own stiffness sets the solver's round-off floor, 1e-12 * max K_ii: E = 1e8 keeps it
 # at 2e-7 of the load. Their bending does not enter: a capsule is the chord between nodes.)
@@ -133,6 +135,40 @@ integrator: {type: static, method: load, steps: 20, adaptive: false, tolerance: 
   EXPECT_NEAR(dissipated, mu_d * Fn * (D - mu_d * Fn / kt), 1e-6 * mu_d * Fn * D);
   EXPECT_EQ(slip, 1.0);
   EXPECT_GT(evaluations, 20.0);
+}
+
+// `pairs` as a list of pair types: the same rest state as the map form, and only the listed
+// types searched; bad entries are input errors at the entry's line and key.
+TEST(HertzCoulombScene, PairsAsAListSelectTheSearchedTypes) {
+  tendril::Registry reg;
+  tendril::PluginLoader loader(reg);
+  tendril::SceneOptions opt;
+  opt.output_dir = (std::filesystem::temp_directory_path() / "tendril_hertz_coulomb_pairs").string();
+  auto listed = tendril::load_scene_text(scene("[filament-filament]"), "listed", opt, loader);
+  tendril::run_scene(*listed, loader, false);
+  auto mapped = tendril::load_scene_text(scene(), "mapped", opt, loader);
+  tendril::run_scene(*mapped, loader, false);
+  EXPECT_EQ(listed->model.state().x, mapped->model.state().x);
+  std::map<std::string, double> q;
+  for (const auto& [name, v] : listed->model.interactions()[0].model->quantities(listed->model.view())) q[name] = v;
+  EXPECT_EQ(q["searches_sheet_sheet"], 0.0);
+  EXPECT_EQ(q["searches_filament_sheet"], 0.0);
+  EXPECT_GE(q["searches_filament_filament"], 5.0);
+
+  auto error_of = [&](const std::string& pairs) -> std::string {
+    try {
+      tendril::load_scene_text(scene(pairs), "bad.yaml", opt, loader);
+    } catch (const tendril::InputError& e) {
+      return e.where().file + ":" + std::to_string(e.where().line) + " " + e.where().key + ": " + e.reason();
+    }
+    return "no error";
+  };
+  const std::string unknown = error_of("[filament-filament, sheet_sheet]");
+  EXPECT_EQ(unknown.rfind("bad.yaml:20 interactions.0.pairs: entry 1: 'sheet_sheet' is not allowed", 0), 0u) << unknown;
+  const std::string twice = error_of("[filament-sheet, filament-sheet]");
+  EXPECT_NE(twice.find("interactions.0.pairs: entry 1: 'filament-sheet' is listed twice"), std::string::npos) << twice;
+  const std::string scalar = error_of("filament-sheet");
+  EXPECT_NE(scalar.find("interactions.0.pairs: expected a list of strings"), std::string::npos) << scalar;
 }
 
 }  // namespace

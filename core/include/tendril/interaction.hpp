@@ -34,6 +34,7 @@ struct ContactRecord {
   double normal_force = 0.0;               // magnitude (>= 0)
   double tangential_force[3] = {0, 0, 0};  // friction force on a
   bool slipping = false;                   // stick (false) or slip (true)
+  int kind = -1;                           // the model's pair kind (its doc names them), -1: none
 };
 
 class ContactModel : public Contribution {

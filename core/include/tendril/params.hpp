@@ -25,12 +25,13 @@ enum class ParamType {
   IntegerList,   // [0, 3, 5]
   RealTable,     // [[a, b], [c, d]]  (rows may differ in length unless `columns` is set)
   TimeFunction,  // a number or a {type: ...} map, see time_function.hpp
+  StringList,    // [a, b]: each entry one of `choices` when set, no entry twice
 };
 const char* to_string(ParamType t);
 
 using RealTable = std::vector<std::vector<double>>;
 using ParamValue = std::variant<double, std::int64_t, bool, std::string, std::vector<double>,
-                                std::vector<std::int64_t>, RealTable, TimeFunctionPtr>;
+                                std::vector<std::int64_t>, RealTable, TimeFunctionPtr, std::vector<std::string>>;
 
 struct ParamSpec {
   std::string name;  // dotted path, e.g. "material.E"
@@ -42,7 +43,7 @@ struct ParamSpec {
   double lower = -std::numeric_limits<double>::infinity();
   double upper = std::numeric_limits<double>::infinity();
   bool lower_inclusive = true, upper_inclusive = true;
-  std::vector<std::string> choices;  // String only
+  std::vector<std::string> choices;  // String and StringList (per entry)
   int length = -1;                   // RealList/IntegerList: required length; RealTable: columns
 
   // Fluent helpers used when declaring schemas.
@@ -104,6 +105,7 @@ class Params {
   const std::vector<std::int64_t>& integers(const std::string& name) const;
   const RealTable& table(const std::string& name) const;
   TimeFunctionPtr time_function(const std::string& name) const;
+  const std::vector<std::string>& strings(const std::string& name) const;
 
   // Where the value came from, for errors a plugin raises after its own cross-checks.
   SourceLocation where(const std::string& name) const;
