@@ -76,6 +76,7 @@ std::string SummaryObserver::render(const Run& run, Status status) const {
   j += "  " + key("time") + json_number(system.time()) + ",\n";
   j += "  " + key("steps") + json_number((long long)stats.steps) + ",\n";
   j += "  " + key("rejected_steps") + json_number((long long)stats.rejected_steps) + ",\n";
+  j += "  " + key("refused_steps") + json_number((long long)stats.refused_steps) + ",\n";
   j += "  " + key("newton_iterations") + json_number((long long)stats.newton_iterations) + ",\n";
   j += "  " + key("factorizations") + json_number((long long)stats.factorizations) + ",\n";
 

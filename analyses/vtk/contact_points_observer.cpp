@@ -66,6 +66,10 @@ VtuPiece ContactPointsObserver::make_piece(const Model& model) const {
 void ContactPointsObserver::observe(const Run& run, const StepInfo& info) {
   ScopedTimer timer(run.output_timers(), "output");
   make_directories(folder_);
+  if (!started_) {  // a resumed run keeps the earlier entries
+    started_ = true;
+    if (info.step > 0) entries_ = read_pvd_before(folder_, stem_, info.step);
+  }
   char step[32];
   std::snprintf(step, sizeof step, "_%06d.vtu", info.step);
   const std::string file = stem_ + step;

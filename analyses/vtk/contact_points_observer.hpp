@@ -3,7 +3,8 @@
 // active contact of the scene's contact models (ContactModel::contacts), with the contact's
 // normal, normal and tangential force vectors, gap, stick/slip state, pair kind, interaction
 // and bodies; and a .pvd listing the series. Files are written atomically; a step without
-// contacts writes an empty piece, so the series has no holes.
+// contacts writes an empty piece, so the series has no holes; a resumed run keeps the earlier
+// run's entries before its first step.
 #include <string>
 #include <vector>
 
@@ -30,6 +31,7 @@ class ContactPointsObserver : public Observer {
   VtuFormat format_;
   int interaction_ = -1;  // -1: every interaction
   std::vector<PvdEntry> entries_;
+  bool started_ = false;
 };
 
 }  // namespace tendril::analyses

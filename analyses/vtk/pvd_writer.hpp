@@ -14,4 +14,8 @@ struct PvdEntry {
 
 std::string write_pvd(const std::vector<PvdEntry>& entries);
 
+// A resumed run (first observed step > 0) continues a series: the entries of the earlier run's
+// <folder>/<stem>.pvd before `before_step` whose <stem>_<step>.vtu files are still there.
+std::vector<PvdEntry> read_pvd_before(const std::string& folder, const std::string& stem, int before_step);
+
 }  // namespace tendril::analyses

@@ -178,32 +178,9 @@ void VtkObserver::observe(const Run& run, const StepInfo& info) {
   }
 }
 
-// A resumed run (first observed step > 0) continues the series: the earlier run's .pvd
-// entries before that step whose .vtu files are still there.
+// A resumed run (first observed step > 0) continues the series (pvd_writer.hpp).
 void VtkObserver::keep_history(BodyOutput& o, int before_step) {
-  std::FILE* f = std::fopen((std::filesystem::path(folder_) / (o.stem + ".pvd")).c_str(), "r");
-  if (!f) return;
-  std::string text;
-  char buf[1 << 16];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;) text.append(buf, n);
-  std::fclose(f);
-  const std::string ts = "<DataSet timestep=\"", fk = " file=\"";
-  for (std::size_t pos = 0; (pos = text.find(ts, pos)) != std::string::npos;) {
-    pos += ts.size();
-    const auto t_end = text.find('"', pos);
-    const auto f_at = text.find(fk, pos);
-    if (t_end == std::string::npos || f_at == std::string::npos) break;
-    const auto f_end = text.find('"', f_at + fk.size());
-    if (f_end == std::string::npos) break;
-    const std::string file = text.substr(f_at + fk.size(), f_end - f_at - fk.size());
-    // <stem>_<step>.vtu, as observe() names them
-    int step = -1;
-    if (file.size() > o.stem.size() + 5 && file.compare(0, o.stem.size() + 1, o.stem + "_") == 0)
-      step = std::atoi(file.c_str() + o.stem.size() + 1);
-    std::error_code ec;
-    if (step < 0 || step >= before_step || !std::filesystem::exists(std::filesystem::path(folder_) / file, ec)) continue;
-    o.entries.push_back({step, std::strtod(text.c_str() + pos, nullptr), file});
-  }
+  for (auto& e : read_pvd_before(folder_, o.stem, before_step)) o.entries.push_back(std::move(e));
 }
 
 // The .pvd grows by one line per step; rewriting it every step would cost O(steps^2) in a long

@@ -3,7 +3,9 @@
 vtk module is installed, else the XML itself): a beam pressed by 2F onto a crossing fixed beam
 (the scene of tests/hertz_coulomb/crossed_beams_scene_test.cpp) has one contact point per
 step (from the initial equilibrium at t = 0 on), on the lower beam's axis at the crossing, with normal +z, normal force -2F t e_z on the
-lower beam, no friction, and the Hertz gap -(2F t / k)^(2/3), k = 4/3 E* sqrt(r)."""
+lower beam, no friction, and the Hertz gap -(2F t / k)^(2/3), k = 4/3 E* sqrt(r); and its
+summary.json shows no friction evaluation and no sheet-sheet search (mu_s = 0, pairs without
+sheet-sheet)."""
 import math
 import os
 import subprocess
@@ -34,6 +36,7 @@ interactions:
 integrator: {type: static, method: load, steps: 5, tolerance: 1e-12}
 observers:
   - {type: contact_points, format: %s}
+  - {type: summary}
 """
 
 F, r, E, nu = 2.0, 0.05, 1.0e7, 0.3
@@ -88,6 +91,13 @@ def main():
             with open(scene, "w") as f:
                 f.write(SCENE % fmt)
             subprocess.run([tendril, "run", scene, "--out", os.path.join(d, "out")], check=True, capture_output=True)
+            # mu_s = 0 and no sheet-sheet pairs listed: no friction code ran, no sheet-sheet search.
+            import json
+            summary = json.load(open(os.path.join(d, "out", "summary.json")))
+            q = summary["model"]["interactions"][0]["quantities"]
+            check(q["friction_evaluations"] == 0 and q["searches_sheet_sheet"] == 0 and q["searches_filament_sheet"] == 0,
+                  f"{fmt}: summary quantities {q}")
+            check(q["searches_filament_filament"] >= 6 and summary["refused_steps"] == 0, f"{fmt}: summary {summary}")
             folder = os.path.join(d, "out", "vtk")
             series = ET.parse(os.path.join(folder, "contacts.pvd")).getroot().findall("Collection/DataSet")
             steps = [int(ds.get("file")[len("contacts_"):-4]) for ds in series]
