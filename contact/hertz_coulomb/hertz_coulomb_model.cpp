@@ -41,6 +41,20 @@ class MassSink final : public LocalSink {
   std::vector<double>& mass_;
 };
 
+// `pairs: [filament-sheet, ...]`, or the map of switches `pairs: {sheet_sheet: false}`.
+PairSelection pair_selection(const Params& p) {
+  const char* switches[] = {"pairs.filament_filament", "pairs.filament_sheet", "pairs.sheet_sheet"};
+  if (p.has("pairs")) {
+    for (const char* k : switches)
+      if (p.has(k)) throw InputError(p.where(k), "give 'pairs' either as a list of pair types or as a map of switches, not both");
+    const auto& list = p.strings("pairs");
+    auto listed = [&](const char* name) { return std::find(list.begin(), list.end(), name) != list.end(); };
+    return {listed("filament-filament"), listed("filament-sheet"), listed("sheet-sheet")};
+  }
+  auto on = [&](const char* k) { return !p.has(k) || p.boolean(k); };
+  return {on(switches[0]), on(switches[1]), on(switches[2])};
+}
+
 }  // namespace
 
 HertzCoulomb::HertzCoulomb(const InteractionArgs& a) : bodies_(a.bodies), geometry_(a.bodies) {
@@ -53,6 +67,10 @@ HertzCoulomb::HertzCoulomb(const InteractionArgs& a) : bodies_(a.bodies), geomet
     throw InputError(p.where("damping.coefficient"), "give either damping.restitution or damping.coefficient");
   if (p.has("damping.restitution")) damping_ = damping_restitution(p.real("damping.restitution"));
   if (p.has("damping.coefficient")) damping_ = damping_coefficient(p.real("damping.coefficient"));
+
+  check_steps_ = p.boolean("admissibility.check");
+  step_rule_.max_penetration = p.real("admissibility.max_penetration");
+  step_rule_.tunnelling = p.boolean("admissibility.tunnelling");
 
   CapsuleSet capsules;
   SheetSet sheets;
@@ -72,8 +90,7 @@ HertzCoulomb::HertzCoulomb(const InteractionArgs& a) : bodies_(a.bodies), geomet
     sheets.body.push_back(t.body);
     min_size = std::min(min_size, 0.5 * t.thickness);
   }
-  const PairSelection selection{p.boolean("pairs.filament_filament"), p.boolean("pairs.filament_sheet"),
-                                p.boolean("pairs.sheet_sheet")};
+  const PairSelection selection = pair_selection(p);
   const double skin = p.has("skin") ? p.real("skin") : (std::isfinite(min_size) ? 0.5 * min_size : 0.0);
   const double arclength = p.has("self_exclusion.arclength") ? p.real("self_exclusion.arclength") : 4 * max_radius;
   search_ = std::make_unique<CandidateSearch>(std::move(capsules), std::move(sheets), selection, skin);
@@ -203,6 +220,25 @@ void HertzCoulomb::begin_step(const StateView& s, const StepContext& ctx) {
 bool HertzCoulomb::search_covers(const StateView& s) const {
   const std::vector<Vec3> x = vertex_positions(s.x);
   return search_->covers(x, x);
+}
+
+std::optional<std::string> HertzCoulomb::inadmissible(const StateView& committed, const StateView& trial) const {
+  if (!check_steps_) return std::nullopt;
+  const std::vector<Vec3> x0 = vertex_positions(committed.x), x1 = vertex_positions(trial.x);
+  const auto& segs = geometry_.segments();
+  const auto& tris = geometry_.triangles();
+  static const char* names[] = {"filament-filament", "filament-sheet", "sheet-sheet"};
+  for (const Candidate& c : candidates_) {
+    Vec3 a[max_pair_vertices], b[max_pair_vertices];
+    for (int k = 0; k < c.nv; ++k) a[k] = x0[c.vertices[k]], b[k] = x1[c.vertices[k]];
+    const double size_a = c.type == PairType::sheet_sheet ? tris[c.a].thickness : segs[c.a].radius;
+    const double size_b = c.type == PairType::capsule_capsule ? segs[c.b].radius : tris[c.b].thickness;
+    if (auto why = pair_inadmissible(c.type, a, b, c.law.offset, std::min(size_a, size_b), step_rule_))
+      return std::string(names[int(c.type)]) + " pair (" + (c.type == PairType::sheet_sheet ? "triangle " : "capsule ") +
+             std::to_string(c.a) + ", " + (c.type == PairType::capsule_capsule ? "capsule " : "triangle ") + std::to_string(c.b) +
+             "): " + *why;
+  }
+  return std::nullopt;
 }
 
 void HertzCoulomb::evaluate(const StateView& s, LocalSink& sink) {
@@ -349,6 +385,7 @@ std::vector<ContactRecord> HertzCoulomb::contacts(const StateView& s) const {
     r.gap = -result.delta;
     r.normal_force = result.normal_force;
     r.slipping = result.friction.slipping;
+    r.kind = int(c.type);  // 0 filament-filament, 1 filament-sheet, 2 sheet-sheet
     out.push_back(r);
   }
   return out;

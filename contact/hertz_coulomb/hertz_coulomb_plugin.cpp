@@ -8,9 +8,13 @@ void register_types(tendril::Registry& r) {
   tendril::Schema s;
   s.add("material.E", tendril::ParamType::RealList, "Pa", "Young's modulus of each body's contact surface (one value, or one per body in `bodies` order; default: each body's own material)").optional();
   s.add("material.nu", tendril::ParamType::RealList, "-", "Poisson's ratio of each body (one value, or one per body; with the bodies' own material, used where the element has none)").defaults(std::vector<double>{1.0 / 3.0});
-  s.boolean("pairs.filament_filament", "search capsule–capsule pairs (between filaments and self contact)").defaults(true);
-  s.boolean("pairs.filament_sheet", "search capsule–sheet-triangle pairs").defaults(true);
-  s.boolean("pairs.sheet_sheet", "search sheet-triangle pairs (between sheets and self contact)").defaults(true);
+  s.add("pairs", tendril::ParamType::StringList, "", "the pair types searched (default: all three)")
+      .one_of({"filament-filament", "filament-sheet", "sheet-sheet"})
+      .optional();
+  // The earlier form, a map of switches (each true when left out); not together with the list.
+  s.boolean("pairs.filament_filament", "search capsule–capsule pairs (between filaments and self contact)").optional();
+  s.boolean("pairs.filament_sheet", "search capsule–sheet-triangle pairs").optional();
+  s.boolean("pairs.sheet_sheet", "search sheet-triangle pairs (between sheets and self contact)").optional();
   s.real("friction.mu_s", "-", "static Coulomb coefficient; 0 runs no friction").at_least(0).defaults(0.0);
   s.real("friction.mu_d", "-", "dynamic Coulomb coefficient (default 0.9 mu_s)").at_least(0).optional();
   s.string("friction.tangent", "lagged (symmetric, default) or exact (non-symmetric, needs solver lu)").one_of({"lagged", "exact"}).defaults(std::string("lagged"));
@@ -19,6 +23,9 @@ void register_types(tendril::Registry& r) {
   s.real("skin", "m", "candidate search skin (default: half the smallest radius or half thickness)").at_least(0).optional();
   s.real("self_exclusion.arclength", "m", "capsules of one filament closer than this along it never collide (default 4 r)").at_least(0).optional();
   s.integer("self_exclusion.rings", "sheet triangles sharing a vertex (1) or within two rings (2) never collide").defaults(std::int64_t{1});
+  s.boolean("admissibility.check", "refuse (reject and shrink) steps in which a contact penetrates too deep or a primitive passes through another").defaults(true);
+  s.real("admissibility.max_penetration", "-", "largest overlap a step may reach, as a fraction of min(r, h) of the pair").greater_than(0).less_than(1).defaults(0.5);
+  s.boolean("admissibility.tunnelling", "also refuse steps in which a pair comes that deep in between (swept test: no passing through)").defaults(true);
   r.add_interaction("hertz_coulomb",
                     "Hertz–Kelvin–Voigt normal force and Coulomb stick–slip friction between filaments and sheets", s,
                     [](const tendril::InteractionArgs& a) { return std::make_unique<tendril::hertz_coulomb::HertzCoulomb>(a); });
