@@ -74,7 +74,7 @@ std::string Model::dof_name(int dof) const {
   return s + " " + names[dof - node_first_dof_[node]];
 }
 
-void Model::finalize() {
+void Model::number_dofs() {
   const int n = num_nodes();
   node_first_dof_.assign(n, 0);
   dof_node_.clear();
@@ -83,6 +83,39 @@ void Model::finalize() {
     node_first_dof_[i] = num_dofs_;
     for (int k = 0; k < node_dofs_[i]; ++k) dof_node_.push_back(i);
     num_dofs_ += node_dofs_[i];
+  }
+}
+
+void Model::number_equations() {
+  equation_dof_.clear();
+  for (int d = 0; d < num_dofs_; ++d)
+    if (equation_[d] == 0) {
+      equation_[d] = int(equation_dof_.size());
+      equation_dof_.push_back(d);
+    }
+  num_equations_ = int(equation_dof_.size());
+}
+
+bool Model::may_remesh() const {
+  for (const auto& b : bodies_)
+    if (b.element->remeshes()) return true;
+  return false;
+}
+
+void Model::finalize() {
+  const int n = num_nodes();
+  built_num_nodes_ = n;
+  number_dofs();
+  if (may_remesh()) {
+    // New nodes are appended, so old node and DOF numbers (constraints, loads, probes) stay.
+    for (std::size_t b = 0; b + 1 < bodies_.size(); ++b)
+      if (bodies_[b].element->remeshes())
+        throw Error("body '" + bodies_[b].name + "' inserts nodes as it grows and must be the last body of the scene");
+    if (!ties_.empty()) throw Error("body '" + bodies_.back().name + "' inserts nodes as it grows: the scene must not have ties");
+    for (const auto& i : interactions_)
+      if (!i.model->follows_layout_changes())
+        throw Error("interaction '" + i.name + "' (" + i.type + ") cannot follow the nodes body '" + bodies_.back().name +
+                    "' inserts as it grows");
   }
   for (const auto& b : bodies_) b.element->reference_orientations(Q_.data() + 4 * b.first_node);
   for (int i = 0; i < n; ++i) {
@@ -99,13 +132,7 @@ void Model::finalize() {
   resolve_ties();  // marks slave DOFs with -1 too
   for (const auto& l : loads_)
     if (l.dof < 0 || l.dof >= num_dofs_) throw Error("load on DOF " + std::to_string(l.dof) + " outside the model");
-  equation_dof_.clear();
-  for (int d = 0; d < num_dofs_; ++d)
-    if (equation_[d] == 0) {
-      equation_[d] = int(equation_dof_.size());
-      equation_dof_.push_back(d);
-    }
-  num_equations_ = int(equation_dof_.size());
+  number_equations();
   state_.t = 0.0;
   state_.x = X_;
   state_.q = Q_;
@@ -130,6 +157,28 @@ void Model::finalize() {
       const auto qn = so3::spatial_update({q[0], q[1], q[2], q[3]}, theta[i]);
       std::copy(qn.begin(), qn.end(), q);
     }
+}
+
+void Model::append_nodes(int body, const std::vector<NewNode>& nodes) {
+  if (body != int(bodies_.size()) - 1) throw Error("append_nodes: only the last body may insert nodes");
+  Body& b = bodies_[body];
+  const int dpn = b.element->dofs_per_node();
+  for (const NewNode& p : nodes) {
+    X_.insert(X_.end(), p.X, p.X + 3);
+    Q_.insert(Q_.end(), p.Q, p.Q + 4);
+    state_.x.insert(state_.x.end(), p.x, p.x + 3);
+    state_.q.insert(state_.q.end(), p.q, p.q + 4);
+    state_.v.insert(state_.v.end(), p.v, p.v + dpn);
+    state_.a.insert(state_.a.end(), p.a, p.a + dpn);
+    node_dofs_.push_back(dpn);
+    if (!ghost_.empty()) ghost_.push_back(0);
+  }
+  b.num_nodes += int(nodes.size());
+  number_dofs();
+  equation_.resize(num_dofs_, 0);  // constrained DOFs keep their -1; the new ones are free
+  for (int& e : equation_) e = e < 0 ? -1 : 0;
+  number_equations();
+  ++layout_version_;
 }
 
 int Model::find_body(const std::string& name) const {

@@ -504,13 +504,49 @@ State System::save() const {
   const auto contribs = model_.contributions();
   s.history.resize(contribs.size());
   for (std::size_t c = 0; c < contribs.size(); ++c) s.history[c] = contribs[c]->save_history();
+  const std::size_t built = std::size_t(model_.built_num_nodes());
+  s.X_inserted.assign(model_.reference_positions().begin() + 3 * built, model_.reference_positions().end());
+  s.Q_inserted.assign(model_.reference_orientations().begin() + 4 * built, model_.reference_orientations().end());
   return s;
 }
 
 void System::restore(const State& s) {
-  model_.state() = s;
   const auto contribs = model_.contributions();
+  const int have = model_.num_nodes(), want = int(s.x.size() / 3), built = model_.built_num_nodes();
+  if (want < have)
+    throw Error("restore: the state has " + std::to_string(want) + " nodes, the model " + std::to_string(have) +
+                " (nodes are inserted, never removed)");
+  if (want > have && (s.X_inserted.size() != 3 * std::size_t(want - built) || s.Q_inserted.size() != 4 * std::size_t(want - built)))
+    throw Error("restore: the state has " + std::to_string(want) + " nodes but not the reference of the " +
+                std::to_string(want - built) + " inserted ones");
+  // Histories first: a remeshing body restores its cells (they name the inserted nodes).
   for (std::size_t c = 0; c < contribs.size() && c < s.history.size(); ++c) contribs[c]->load_history(s.history[c]);
+  if (want > have) {
+    // The state's mesh has more nodes than the model: insert them (at the last body, as
+    // System::remesh did), then everything else follows as after a remesh.
+    auto& bodies = model_.bodies();
+    std::vector<NewNode> nodes(want - have);
+    for (int i = have; i < want; ++i) {
+      NewNode& p = nodes[i - have];
+      for (int k = 0; k < 3; ++k) p.X[k] = s.X_inserted[3 * (i - built) + k], p.x[k] = s.x[3 * i + k];
+      for (int k = 0; k < 4; ++k) p.Q[k] = s.Q_inserted[4 * (i - built) + k], p.q[k] = s.q[4 * i + k];
+    }
+    LayoutChange change;
+    change.old_num_nodes = have;
+    model_.append_nodes(int(bodies.size()) - 1, nodes);
+    change.num_nodes = model_.num_nodes();
+    change.body_first_node = bodies.back().first_node;
+    change.body_num_nodes = bodies.back().num_nodes;
+    change.version = model_.layout_version();
+    model_.state() = s;
+    const StateView v = model_.view();
+    for (auto* c : contribs) c->on_layout_change(change, v);
+    g_.assign(model_.num_equations(), 0.0);
+    g_all_.assign(model_.num_dofs(), 0.0);
+    f_ext_.assign(model_.num_equations(), 0.0);
+    assembly_->versions.clear();
+  }
+  model_.state() = s;
   set_time(s.t);
   in_step_ = false;
   searched_ = false;
@@ -547,6 +583,36 @@ void System::accept_step() {
   in_step_ = false;
   searched_ = false;  // the next step (or evaluation outside one) searches at the new state
   start_ = State{};
+}
+
+bool System::remesh() {
+  if (in_step_) throw Error("remesh: a step is open");
+  auto& bodies = model_.bodies();
+  bool changed = false;
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    Element& el = *bodies[b].element;
+    if (!el.remeshes()) continue;
+    const std::vector<NewNode> nodes = el.remesh(model_.view());
+    if (nodes.empty()) continue;
+    LayoutChange change;
+    change.old_num_nodes = model_.num_nodes();
+    model_.append_nodes(int(b), nodes);
+    change.num_nodes = model_.num_nodes();
+    change.body_first_node = bodies[b].first_node;
+    change.body_num_nodes = bodies[b].num_nodes;
+    change.version = model_.layout_version();
+    const StateView v = model_.view();
+    for (auto* c : model_.contributions()) c->on_layout_change(change, v);
+    changed = true;
+  }
+  if (!changed) return false;
+  g_.assign(model_.num_equations(), 0.0);
+  g_all_.assign(model_.num_dofs(), 0.0);
+  f_ext_.assign(model_.num_equations(), 0.0);
+  set_time(model_.state().t);
+  assembly_->versions.clear();  // the pattern is rebuilt at the next search or evaluation
+  searched_ = false;
+  return true;
 }
 
 void System::reject_step() {

@@ -32,6 +32,17 @@
 
 namespace tendril {
 
+// A change of the model's nodes between steps (a body inserted nodes, Element::remesh). Nodes
+// [0, old_num_nodes) keep their indices and DOFs; nodes [old_num_nodes, num_nodes) are new and
+// belong to the body whose node range is now [body_first_node, body_first_node + body_num_nodes).
+struct LayoutChange {
+  int old_num_nodes = 0;
+  int num_nodes = 0;
+  int body_first_node = 0;
+  int body_num_nodes = 0;
+  std::uint64_t version = 0;  // Model::layout_version() after the change
+};
+
 // What a contribution learns at the start of a step.
 struct StepContext {
   double t0 = 0.0;  // time of the committed state
@@ -75,6 +86,13 @@ class Contribution {
   virtual void accept_step(const StateView& /*trial*/) {}
   virtual std::vector<double> save_history() const { return {}; }
   virtual void load_history(const std::vector<double>&) {}
+
+  // --- layout changes (a body inserting nodes between steps, Element::remesh) ---
+  // True when the contribution follows them: on_layout_change() then updates what it keeps
+  // per node (couplings, node lists, histories) at the committed state. A model with a body
+  // that may remesh refuses, when it is built, every contribution that says false.
+  virtual bool follows_layout_changes() const { return false; }
+  virtual void on_layout_change(const LayoutChange&, const StateView& /*committed*/) {}
 
   // Observer-facing scalar quantities at a state, by name (a closed shell's enclosed volume,
   // a contact model's active contacts, energy dissipated so far, ...).

@@ -53,6 +53,17 @@ struct ContactSurface {
   }
 };
 
+// A node a body inserts between steps (Element::remesh): its reference and current position
+// and orientation, and its velocities and accelerations (the first dofs_per_node() entries).
+struct NewNode {
+  double X[3] = {0, 0, 0};
+  double Q[4] = {1, 0, 0, 0};
+  double x[3] = {0, 0, 0};
+  double q[4] = {1, 0, 0, 0};
+  double v[6] = {0, 0, 0, 0, 0, 0};
+  double a[6] = {0, 0, 0, 0, 0, 0};
+};
+
 struct ElementArgs {
   const Params& params;
   const Mesh& mesh;
@@ -82,6 +93,14 @@ class Element : public Contribution {
   virtual OutputGeometry output(const StateView& state) const;
   // The body's contact surface (topology; called when a contact model is built). Default: none.
   virtual ContactSurface contact_surface() const { return {}; }
+
+  // Topology change between steps (growth by insertion, docs/architecture.md): true when the
+  // body may insert nodes. System::remesh() then calls remesh() at every committed state; the
+  // element changes its own cells and couplings and returns the nodes it added, which become
+  // the global nodes first_node() + (its node count before the call) + k. A remeshing body
+  // must be the model's last (its new nodes are appended). Default: a fixed mesh.
+  virtual bool remeshes() const { return false; }
+  virtual std::vector<NewNode> remesh(const StateView& /*committed*/) { return {}; }
 
  protected:
   explicit Element(const ElementArgs& args) : mesh_(args.mesh), first_node_(args.first_node) {}

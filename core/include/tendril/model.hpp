@@ -1,6 +1,7 @@
 #pragma once
 // The model: bodies (each one Element), interactions, nodes, the global DOF numbering,
 // boundary conditions and dead loads. Knows no physics.
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <unordered_map>
@@ -76,6 +77,10 @@ struct State {
   std::vector<double> v;  // per DOF
   std::vector<double> a;  // per DOF
   std::vector<std::vector<double>> history;  // per contribution (bodies, then interactions)
+  // Reference positions (3 per node) and orientations (4 per node) of the nodes inserted
+  // since the model was built (Model::append_nodes): filled by System::save(), so that
+  // restoring a state (a checkpoint) rebuilds the current mesh. Empty without insertions.
+  std::vector<double> X_inserted, Q_inserted;
 };
 
 // The node a scene's `near: [x, y, z]` means: the nearest node of `body` (-1: of the whole
@@ -101,7 +106,19 @@ class Model {
   void add_load(PointLoad l);
   void add_tie(Tie t);
   // Numbers DOFs and equations, sets reference orientations; call after all bodies exist.
+  // A body that may remesh (Element::remeshes) must be the last one, in a model without ties,
+  // and every other contribution must follow layout changes; otherwise an Error says which.
   void finalize();
+
+  // --- layout changes between steps (System::remesh) ---
+  // Appends nodes to body `body` (the last one): reference and current state, velocities and
+  // accelerations as given; DOFs and equations are renumbered (old ones keep their numbers,
+  // the new DOFs are free and come last). Counts in layout_version().
+  void append_nodes(int body, const std::vector<NewNode>& nodes);
+  // 0 for the built model; +1 for every change of its nodes.
+  std::uint64_t layout_version() const { return layout_version_; }
+  int built_num_nodes() const { return built_num_nodes_; }  // nodes when finalize() ran
+  bool may_remesh() const;
 
   // --- layout ---
   int num_nodes() const { return int(X_.size() / 3); }
@@ -149,6 +166,8 @@ class Model {
 
  private:
   void resolve_ties();  // model_ties.cpp
+  void number_dofs();    // node_first_dof_, dof_node_, num_dofs_
+  void number_equations();  // equation_, equation_dof_ (constraints given, ties resolved)
 
   std::vector<Body> bodies_;
   std::vector<Interaction> interactions_;
@@ -162,6 +181,8 @@ class Model {
   std::vector<char> ghost_;  // per node; empty when no mesh marks ghosts
   std::vector<int> node_dofs_, node_first_dof_, dof_node_, equation_, equation_dof_;
   int num_dofs_ = 0, num_equations_ = 0;
+  std::uint64_t layout_version_ = 0;
+  int built_num_nodes_ = 0;
   Factorization linear_solver_ = Factorization::Cholesky;
   State state_;
 };

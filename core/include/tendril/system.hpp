@@ -81,6 +81,14 @@ class System {
   void reject_step();
   int searches() const { return searches_; }  // candidate searches run so far
 
+  // Between steps, at the committed state: bodies that may remesh insert nodes
+  // (Element::remesh, e.g. a beam growing by injection); the model appends them
+  // (Model::append_nodes), every contribution follows (on_layout_change), and the vectors,
+  // the pattern and the solver's analysis are rebuilt. Old equations keep their numbers; the
+  // new ones come last. True when the layout changed. Integrators that support remeshing
+  // call it after every accepted step.
+  bool remesh();
+
   // A trial configuration inside a step (time, positions, orientations), for line searches:
   // restoring one does not touch histories, which trials never change.
   struct Configuration {
