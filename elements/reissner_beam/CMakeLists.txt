@@ -1,6 +1,6 @@
 # The Reissner beam element plugin. The element code is a static library too, so the unit
 # tests can call the element's kinematics directly.
-add_library(reissner_beam_impl STATIC corotational.cpp reference_triads.cpp reissner_beam_element.cpp)
+add_library(reissner_beam_impl STATIC corotational.cpp reference_triads.cpp reissner_beam_element.cpp injection.cpp)
 target_include_directories(reissner_beam_impl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(reissner_beam_impl PUBLIC Eigen3::Eigen PRIVATE tendril_core)
 # Large bodies are assembled by several threads (colour by colour); without OpenMP the

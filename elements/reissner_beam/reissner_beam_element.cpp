@@ -66,12 +66,46 @@ ReissnerBeamElement::ReissnerBeamElement(const ElementArgs& args, BeamProperties
     }
     grows_.push_back(grows);
     s += L;
-    couplings_.add({first_node() + a, first_node() + b});
   }
+  cells_ = m.cells;
+  num_nodes_ = mesh_nodes_ = m.num_nodes();
+  mesh_cells_ = m.num_cells();
+  if (props_.injection) {
+    // The injection elements: the one that starts at the site, and with both sides the one
+    // that ends there; every other keeps its length.
+    const int site = props_.injection->site;
+    for (int c = 0; c < m.num_cells(); ++c)
+      if (m.cells[2 * c] == site && injection_cells_.empty()) injection_cells_.push_back(c), site_end_.push_back(0);
+    for (int c = 0; c < m.num_cells() && props_.injection->both_sides; ++c)
+      if (m.cells[2 * c + 1] == site) {
+        injection_cells_.push_back(c), site_end_.push_back(1);
+        break;
+      }
+    if (injection_cells_.empty())
+      throw Error("reissner_beam body '" + args.body_name + "': no element starts at the injection site, node " +
+                  std::to_string(site));
+    // (Two injection elements share one length: their mean mesh length at l = 1.)
+    total_length0_ = s;
+    fixed_length_ = s;
+    for (int c : injection_cells_) fixed_length_ -= mesh_length_[c];
+    if (props_.injection->element_size <= 0) props_.injection->element_size = s / m.num_cells();
+    const double h = props_.injection->element_size, L_site = reference_length(injection_cells_[0], 0.0);
+    if (L_site > 2 * h)
+      throw Error("reissner_beam body '" + args.body_name + "': injection.element_size " + std::to_string(h) +
+                  " is less than half the mesh's element at the site (" + std::to_string(L_site) +
+                  "): give at least half of it, or a finer mesh");
+  }
+  build_couplings();
+}
+
+void ReissnerBeamElement::build_couplings() {
+  couplings_ = CouplingList{};
+  colours_.clear();
+  for (int c = 0; c < num_cells(); ++c) couplings_.add({first_node() + cells_[2 * c], first_node() + cells_[2 * c + 1]});
   // Greedy colouring: a chain or ring needs 2 or 3 colours.
-  std::vector<std::uint64_t> used(m.num_nodes(), 0);  // bit k: a cell of colour k touches the node
-  for (int c = 0; c < m.num_cells(); ++c) {
-    const int a = m.cells[2 * c], b = m.cells[2 * c + 1];
+  std::vector<std::uint64_t> used(num_nodes_, 0);  // bit k: a cell of colour k touches the node
+  for (int c = 0; c < num_cells(); ++c) {
+    const int a = cells_[2 * c], b = cells_[2 * c + 1];
     int k = 0;
     while (k < 63 && (((used[a] | used[b]) >> k) & 1u)) ++k;
     if (k >= int(colours_.size())) colours_.resize(k + 1);
@@ -79,6 +113,12 @@ ReissnerBeamElement::ReissnerBeamElement(const ElementArgs& args, BeamProperties
     used[a] |= std::uint64_t(1) << k;
     used[b] |= std::uint64_t(1) << k;
   }
+}
+
+bool ReissnerBeamElement::is_injection_cell(int cell) const {
+  for (int c : injection_cells_)
+    if (c == cell) return true;
+  return false;
 }
 
 void ReissnerBeamElement::reference_orientations(double* Q) const {
@@ -92,6 +132,13 @@ void ReissnerBeamElement::reference_orientations(double* Q) const {
 }
 
 double ReissnerBeamElement::reference_length(int cell, double t) const {
+  if (props_.injection && is_injection_cell(cell)) {
+    // The whole growth of the length enters here: l(t) times the mesh's length, less the rest,
+    // shared by the injection elements.
+    const double l = props_.growth ? props_.growth->value(t) : 1.0;
+    return (l * total_length0_ - fixed_length_) / double(injection_cells_.size());
+  }
+  if (props_.injection) return mesh_length_[cell];
   if (!props_.growth || !grows_[cell]) return mesh_length_[cell];
   return props_.growth->value(t) * mesh_length_[cell];
 }
@@ -112,6 +159,17 @@ void ReissnerBeamElement::evaluate_cell(const StateView& state, int c, bool grad
 
 void ReissnerBeamElement::evaluate(const StateView& state, LocalSink& sink) {
   const EvalRequest& want = sink.request();
+  if (props_.injection) {
+    // Between steps the integrator splits the injection element at 2h (System::remesh); one
+    // that reached 4h was not split, and a non-positive one means the length shrank.
+    const double L = reference_length(injection_cells_[0], state.t), h = props_.injection->element_size;
+    if (!(L > 0) || L > 4 * h)
+      throw Error("reissner_beam body '" + body_name_ + "': the injection element's reference length is " +
+                  std::to_string(L) + " for an element size of " + std::to_string(h) +
+                  (L > 0 ? ": the integrator did not insert elements between steps (the static integrator does), "
+                           "or its step grew the length by more than 2 elements"
+                         : ": growth by injection cannot remove elements (the length must not shrink)"));
+  }
   double e0 = 0, e1 = 0, e2 = 0, e3 = 0;
   auto one = [&](int c, CorotationalResult& r) {
     evaluate_cell(state, c, want.force, want.tangent, r);
@@ -182,9 +240,9 @@ OutputGeometry ReissnerBeamElement::output(const StateView& state) const {
   OutputGeometry out;
   out.vtk_cell_type = 3;
   out.nodes_per_cell = 2;
-  out.cells = mesh().cells;
+  out.cells = cells_;
   OutputField d[3] = {{"d1", 3, {}}, {"d2", 3, {}}, {"d3", 3, {}}};
-  for (int i = 0; i < mesh().num_nodes(); ++i) {
+  for (int i = 0; i < num_nodes_; ++i) {
     const Mat3 R = quat_to_matrix(state.rot(first_node() + i));
     for (int k = 0; k < 3; ++k)
       for (int j = 0; j < 3; ++j) d[k].values.push_back(R(j, k));
@@ -218,7 +276,7 @@ ContactSurface ReissnerBeamElement::contact_surface() const {
   // Vertices are the nodes (vertex i = the body's node i); one segment of radius r per element.
   ContactSurface s;
   if (props_.contact_radius <= 0) return s;
-  for (int n = 0; n < mesh().num_nodes(); ++n) s.add_vertex({{first_node() + n, 1.0}});
+  for (int n = 0; n < num_nodes_; ++n) s.add_vertex({{first_node() + n, 1.0}});
   for (int c = 0; c < couplings_.size(); ++c)
     s.segments.push_back({couplings_.group(c)[0] - first_node(), couplings_.group(c)[1] - first_node(), props_.contact_radius});
   return s;

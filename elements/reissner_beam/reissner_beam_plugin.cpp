@@ -48,6 +48,18 @@ Schema beam_schema() {
         "only elements with both nodes in [first, last] grow (body-local node indices)").size(2).optional();
   s.add("growth_zone.arclength", ParamType::RealList, "m",
         "only elements whose reference midpoint arclength lies in [s0, s1] grow").size(2).optional();
+  s.integer("injection.node",
+            "growth by injection: the site (body-local node); the whole growth enters through the element "
+            "that starts there, and elements of injection.element_size are inserted as it grows")
+      .optional().non_negative();
+  s.add("injection.near", ParamType::RealList, "m", "growth by injection: the site as the mesh node nearest to this point")
+      .size(3).optional();
+  s.real("injection.element_size", "m", "growth by injection: length h of the inserted elements (default: the mesh's mean)")
+      .optional().positive();
+  s.string("injection.sides",
+           "growth by injection: both (the elements on both sides of the site grow, half each) or one "
+           "(only the element that starts at the site)")
+      .one_of({"both", "one"}).defaults(std::string("both"));
   s.boolean("parallel_assembly",
             "evaluate bodies of 512 elements or more with OpenMP threads (OMP_NUM_THREADS); "
             "worth it on an otherwise idle machine only")
@@ -101,6 +113,35 @@ std::unique_ptr<Element> make_beam(const ElementArgs& args) {
     const auto& s = p.reals("growth_zone.arclength");
     if (s[0] > s[1]) throw InputError(p.where("growth_zone.arclength"), "needs s0 <= s1");
     b.growth_arclength = {s[0], s[1]};
+  }
+  if (p.has("injection.node") || p.has("injection.near") || p.has("injection.element_size")) {
+    // (injection.sides alone, at its default, does not ask for injection)
+    const SourceLocation where = p.where(p.has("injection.node") ? "injection.node"
+                                         : p.has("injection.near") ? "injection.near" : "injection.element_size");
+    if (p.has("injection.node") == p.has("injection.near"))
+      throw InputError(where, "growth by injection needs its site: exactly one of injection.node and injection.near");
+    if (b.reference != Reference::Straight)
+      throw InputError(where, "growth by injection needs reference: straight (inserted elements are straight and untwisted when stress-free)");
+    if (b.growth_nodes || b.growth_arclength)
+      throw InputError(where, "growth by injection and growth_zone exclude each other (injection grows at its site only)");
+    Injection inj;
+    if (p.has("injection.node")) {
+      inj.site = int(p.integer("injection.node"));
+      if (inj.site >= args.mesh.num_nodes())
+        throw InputError(p.where("injection.node"), "node " + std::to_string(inj.site) + " is not in the mesh (" +
+                                                        std::to_string(args.mesh.num_nodes()) + " nodes)");
+    } else {
+      const auto& c = p.reals("injection.near");
+      double best = 1e300;
+      for (int i = 0; i < args.mesh.num_nodes(); ++i) {
+        const auto& x = args.mesh.nodes[i];
+        const double d = std::hypot(x[0] - c[0], x[1] - c[1], x[2] - c[2]);
+        if (d < best) best = d, inj.site = i;
+      }
+    }
+    if (p.has("injection.element_size")) inj.element_size = p.real("injection.element_size");
+    inj.both_sides = p.string("injection.sides") == "both";
+    b.injection = inj;
   }
   if (p.has("section.normal")) {
     const auto& n = p.reals("section.normal");
@@ -160,6 +201,19 @@ bodies:
     section: {r: 0.005}
     reference: straight
     growth: {type: linear, value0: 1.0, slope: 0.2}
+)", 5e-2});
+  // Growth by injection: the two elements at node 0 carry the whole growth (their lengths
+  // l(t) L0 minus the rest, halved), the others keep theirs.
+  r.add_sample("reissner_beam", {"straight_reference_injection", R"(
+bodies:
+  - name: ring
+    element: reissner_beam
+    mesh: {generator: ring, radius: 0.1, elements: 8, perturbation: 0.005, seed: 11}
+    material: {E: 1.0e9, rho: 1000}
+    section: {r: 0.005}
+    reference: straight
+    growth: {type: linear, value0: 1.0, slope: 0.2}
+    injection: {node: 0, element_size: 0.06}
 )", 5e-2});
   // An overcurved, growing rod whose natural curvature changes in time, with an anisotropic
   // section: the stress-free local rotations -/+ kappa0(t) L(t) / 2 enter every term.
