@@ -21,6 +21,22 @@ RigidCavity::RigidCavity(const InteractionArgs& a) : bodies_(a.bodies) {
   nu_ = a.params.real("wall.nu");
   if (k_given_ == 0 && E_ == 0)
     throw InputError(a.params.origin(), "give either 'stiffness' (N/m^1.5) or the Hertz modulus 'wall.E' (Pa) of the cavity contact");
+  build_points();
+}
+
+void RigidCavity::on_layout_change(const LayoutChange& change, const StateView&) {
+  for (auto& b : bodies_)
+    if (b.first_node == change.body_first_node) b.num_nodes = change.body_num_nodes;
+  build_points();
+  ++version_;
+}
+
+void RigidCavity::build_points() {
+  groups_ = CouplingList{};
+  weights_.clear();
+  radius_.clear();
+  group_body_.clear();
+  group_vertex_.clear();
   // Every vertex of the bodies' contact surfaces (a beam node; a shell node's limit point) is a
   // sphere of the largest radius (or half thickness) of the primitives it belongs to. A body
   // without a contact surface contributes its nodes' points with radius 0.

@@ -30,8 +30,13 @@ class RigidCavity final : public ContactModel {
   std::vector<std::pair<std::string, double>> quantities(const StateView& state) const override;
   // One record per overlapping point: body, vertex, point, outward normal, gap, wall force.
   std::vector<ContactRecord> contacts(const StateView& state) const override;
+  // Nodes a body inserts (growth by injection) get their points: no history to carry.
+  bool follows_layout_changes() const override { return true; }
+  void on_layout_change(const LayoutChange& change, const StateView& committed) override;
+  std::uint64_t topology_version() const override { return version_; }
 
  private:
+  void build_points();  // one group per vertex of the bodies' contact surfaces (or node)
   double stiffness_for(double r) const;
   // Point of group g at the state and its overlap delta with the wall of radius R.
   double overlap(const StateView& s, int g, double R, double x[3]) const;
@@ -40,6 +45,7 @@ class RigidCavity final : public ContactModel {
   std::vector<std::vector<double>> weights_;  // per group, the weights of the group's nodes
   std::vector<double> radius_;   // contact radius per group
   std::vector<int> group_body_, group_vertex_;  // which body and vertex (or node) each group is
+  std::uint64_t version_ = 0;
   double center_[3];
   double R_;
   double k_given_ = 0, E_ = 0, nu_ = 0;
