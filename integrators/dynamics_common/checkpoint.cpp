@@ -39,6 +39,11 @@ void write_checkpoint(const std::string& path, const Checkpoint& c, const Model&
   put(os, "v", c.state.v);
   put(os, "a", c.state.a);
   for (std::size_t i = 0; i < c.state.history.size(); ++i) put(os, "history", c.state.history[i]);
+  // The reference of nodes inserted during the run (growth by injection): the current mesh.
+  if (!c.state.X_inserted.empty()) {
+    put(os, "X_inserted", c.state.X_inserted);
+    put(os, "Q_inserted", c.state.Q_inserted);
+  }
   for (const auto& [k, v] : c.scalars) put(os, "scalar:" + k, {v});
   os << "end\n";
   write_file_atomic(path, os.str());
@@ -52,6 +57,7 @@ Checkpoint read_checkpoint(const std::string& path, const Model& model) {
   if (!std::getline(in, line) || line != "tendril-checkpoint 1") throw fail("not a tendril checkpoint (version 1)");
   Checkpoint c;
   std::size_t histories = 0;
+  int nodes = -1, dofs = -1;
   bool ended = false;
   while (std::getline(in, line)) {
     std::istringstream ls(line);
@@ -59,11 +65,7 @@ Checkpoint read_checkpoint(const std::string& path, const Model& model) {
     if (word == "end") { ended = true; break; }
     if (word == "integrator") { ls >> c.integrator; continue; }
     if (word == "layout") {
-      int nodes = -1, dofs = -1;
       ls >> nodes >> dofs >> histories;
-      if (nodes != model.num_nodes() || dofs != model.num_dofs())
-        throw fail("written for " + std::to_string(nodes) + " nodes / " + std::to_string(dofs) +
-                   " DOFs, the scene has " + std::to_string(model.num_nodes()) + " / " + std::to_string(model.num_dofs()));
       continue;
     }
     std::size_t count = 0;
@@ -81,11 +83,21 @@ Checkpoint read_checkpoint(const std::string& path, const Model& model) {
     else if (word == "v") c.state.v = std::move(v);
     else if (word == "a") c.state.a = std::move(v);
     else if (word == "history") c.state.history.push_back(std::move(v));
+    else if (word == "X_inserted") c.state.X_inserted = std::move(v);
+    else if (word == "Q_inserted") c.state.Q_inserted = std::move(v);
     else if (word.rfind("scalar:", 0) == 0) c.scalars[word.substr(7)] = v.at(0);
     else throw fail("unknown entry '" + word + "'");
   }
   if (!ended) throw fail("truncated (no 'end' line)");
-  const auto n = std::size_t(model.num_nodes()), d = std::size_t(model.num_dofs());
+  // A layout that grew by inserted nodes (their reference stored) is the scene's plus those;
+  // anything else must match the scene.
+  const int inserted = int(c.state.X_inserted.size() / 3);
+  const int expected_nodes = model.built_num_nodes() + inserted;
+  if (nodes != expected_nodes || (inserted == 0 && dofs != model.num_dofs()))
+    throw fail("written for " + std::to_string(nodes) + " nodes / " + std::to_string(dofs) + " DOFs, the scene has " +
+               std::to_string(model.num_nodes()) + " / " + std::to_string(model.num_dofs()) +
+               (inserted ? " and the checkpoint " + std::to_string(inserted) + " inserted nodes" : std::string()));
+  const auto n = std::size_t(nodes), d = std::size_t(dofs);
   if (c.state.x.size() != 3 * n || c.state.q.size() != 4 * n || c.state.v.size() != d || c.state.a.size() != d ||
       c.state.history.size() != histories)
     throw fail("array sizes do not match the model");

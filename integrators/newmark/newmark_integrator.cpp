@@ -124,6 +124,12 @@ void NewmarkIntegrator::run(Run& run) {
     after_rejection = false;
     work.external += r.work.external;
     work.damping += r.work.damping;
+    // Between steps: a body growing by injection inserts its elements (new nodes' velocities
+    // and accelerations interpolated by the element); the inertia follows the new layout.
+    if (sys.remesh()) {
+      sys.evaluate(true);
+      inertia.assemble(sys);
+    }
 
     // Next step: the error controller (local error ~ h^3) limited by the Newton effort.
     if (s_.adaptive) {

@@ -49,6 +49,9 @@ class PathMethod {
   virtual bool needs_current_tangent(int iteration) const { (void)iteration; return false; }
   // A converged step was accepted.
   virtual void accepted(const StepProgress& s) { (void)s; }
+  // The model's layout changed after an accepted step (System::remesh): old equations keep
+  // their numbers, new ones are appended, `num_equations` in all.
+  virtual void layout_changed(int num_equations) { (void)num_equations; }
 };
 
 }  // namespace tendril::statics

@@ -44,6 +44,8 @@ class ArcLength final : public PathMethod {
   bool load_correction(const StepProgress& s, const Linearization& lin, double& dt) override;
   bool constraint_met(const StepProgress& s) const override;
   void accepted(const StepProgress& s) override;
+  // The previous increment is zero on the new equations (inserted nodes had not moved).
+  void layout_changed(int num_equations) override { previous_dq_.resize(num_equations, 0.0); }
   // The predictor follows the tangent at the step's start (and the determinant rule reads
   // its inertia): with an older factorization it is off the path to first order in the step.
   bool needs_current_tangent(int iteration) const override { return iteration == 0; }

@@ -208,6 +208,12 @@ void StaticIntegrator::run(Run& run) {
     }
     method->accepted(step);
     ++accepted;
+    // Between steps: a body growing by injection inserts its elements; the next step works on
+    // the new layout, and observers see it (the state evaluated on it).
+    if (sys.remesh()) {
+      method->layout_changed(model.num_equations());
+      sys.evaluate(false);
+    }
 
     info.step = accepted;
     info.time = info.load_factor = model.state().t;
