@@ -16,3 +16,8 @@ endforeach()
 # contact, and shrinking sphere against growing ring.
 tendril_add_test(test_reissner_beam_in_sphere SOURCES ring_in_sphere_test.cpp)
 add_dependencies(test_reissner_beam_in_sphere tendril_reissner_beam tendril_static tendril_rigid_cavity)
+
+# Growth by injection: elements inserted between steps through the kernel's layout change.
+tendril_add_test(test_reissner_beam_injection SOURCES injection_test.cpp
+  LIBRARIES reissner_beam_impl Eigen3::Eigen)
+add_dependencies(test_reissner_beam_injection tendril_reissner_beam tendril_static tendril_rigid_cavity tendril_hertz_coulomb tendril_newmark)
