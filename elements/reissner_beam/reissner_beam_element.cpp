@@ -166,7 +166,7 @@ void ReissnerBeamElement::evaluate(const StateView& state, LocalSink& sink) {
     if (!(L > 0) || L > 4 * h)
       throw Error("reissner_beam body '" + body_name_ + "': the injection element's reference length is " +
                   std::to_string(L) + " for an element size of " + std::to_string(h) +
-                  (L > 0 ? ": the integrator did not insert elements between steps (the static integrator does), "
+                  (L > 0 ? ": the integrator did not insert elements between steps (static and newmark do), "
                            "or its step grew the length by more than 2 elements"
                          : ": growth by injection cannot remove elements (the length must not shrink)"));
   }

@@ -254,6 +254,9 @@ void ExplicitIntegrator::run(Run& run) {
   Model& model = sys.model();
   const dynamics::CommonSettings& c = s_.common;
   dynamics::refuse_ties(model, "explicit");
+  // Its lumped inertia and step are set up once for the model's layout.
+  if (model.may_remesh())
+    throw Error("explicit: a body inserts elements as it grows (growth by injection); use the newmark or static integrator");
   Explicit ex(run, s_);
   int accepted = 0;
   dynamics::Work work;

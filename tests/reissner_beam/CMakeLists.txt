@@ -20,4 +20,4 @@ add_dependencies(test_reissner_beam_in_sphere tendril_reissner_beam tendril_stat
 # Growth by injection: elements inserted between steps through the kernel's layout change.
 tendril_add_test(test_reissner_beam_injection SOURCES injection_test.cpp
   LIBRARIES reissner_beam_impl Eigen3::Eigen)
-add_dependencies(test_reissner_beam_injection tendril_reissner_beam tendril_static tendril_rigid_cavity tendril_hertz_coulomb tendril_newmark)
+add_dependencies(test_reissner_beam_injection tendril_reissner_beam tendril_static tendril_rigid_cavity tendril_hertz_coulomb tendril_newmark tendril_explicit)

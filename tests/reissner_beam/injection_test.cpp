@@ -221,6 +221,8 @@ TEST(Injection, AxialEnergyOfAUniformlyStretchedSegmentIsContinuousAcrossAnInser
   EXPECT_NEAR(r.after[3], r.before[3], 1e-12 * r.before[2]) << "shear";
 }
 
+std::string dynamic_ring();
+
 TEST(Injection, RefusesWhatItCannotCarry) {
   tendril::Registry registry;
   tendril::PluginLoader loader(registry);
@@ -251,6 +253,18 @@ bodies:
     ADD_FAILURE() << "an interaction that cannot follow the insertions was accepted";
   } catch (const tendril::Error& e) {
     EXPECT_NE(std::string(e.what()).find("cannot follow"), std::string::npos) << e.what();
+  }
+  // An integrator that does not insert the elements.
+  std::string text = dynamic_ring();
+  text.replace(text.find("type: newmark"), 13, "type: explicit");
+  text.replace(text.find(" adaptive: false,"), 17, "");
+  Loaded s(text);
+  tendril::testing::RecordingRun run(s.scene->model, nullptr);
+  try {
+    s.scene->integrator->run(run);
+    ADD_FAILURE() << "the explicit integrator ran a body that inserts elements";
+  } catch (const tendril::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("growth by injection"), std::string::npos) << e.what();
   }
 }
 
