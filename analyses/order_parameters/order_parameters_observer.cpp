@@ -151,6 +151,14 @@ void OrderParametersObserver::observe(const Run& run, const StepInfo& info) {
   ScopedTimer timer(run.output_timers(), "output");
   const System& system = run.system();
   const StateView view = system.model().view();
+  if (system.model().layout_version() != chain_layout_) {
+    // A body growing by injection inserted nodes: walk its current cells again (l stays
+    // relative to the initial length L0).
+    const Body& b = system.model().bodies()[body_];
+    bool closed = closed_;
+    chain_ = walk_chain(b.element->output(view).cells, b.first_node, b.num_nodes, closed, SourceLocation{}, body_name_);
+    chain_layout_ = system.model().layout_version();
+  }
   std::vector<order::Point> x;
   std::vector<std::array<double, 4>> q, Q;
   for (int n : chain_) {

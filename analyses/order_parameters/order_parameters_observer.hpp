@@ -3,6 +3,7 @@
 // phase they indicate, as a CSV time series (order_parameters.csv) and the last observed
 // values in a JSON file (order_parameters.json, beside summary.json). Keys and columns:
 // docs/order-parameters.md.
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,7 @@ class OrderParametersObserver : public Observer {
   order::PhaseThresholds thresholds_;
   std::vector<std::string> columns_;
   std::vector<Row> rows_;
+  std::uint64_t chain_layout_ = 0;  // Model::layout_version() the chain was walked at
 };
 
 }  // namespace tendril::analyses
