@@ -34,22 +34,36 @@ RigidCavity::RigidCavity(const InteractionArgs& a) : bodies_(a.bodies) {
   }
   scale_ = p.time_function("radius_scale");
 
-  contact_law::FrictionCoefficients mu{p.real("friction.mu_s"),
-                                       p.has("friction.mu_d") ? p.real("friction.mu_d") : 0.9 * p.real("friction.mu_s")};
-  if (mu.mu_d > mu.mu_s) throw InputError(p.where("friction.mu_d"), "friction.mu_d must not exceed friction.mu_s");
-  contact_law::Damping damping;
+  mu_ = {p.real("friction.mu_s"), p.has("friction.mu_d") ? p.real("friction.mu_d") : 0.9 * p.real("friction.mu_s")};
+  if (mu_.mu_d > mu_.mu_s) throw InputError(p.where("friction.mu_d"), "friction.mu_d must not exceed friction.mu_s");
   if (p.has("damping.restitution") && p.has("damping.coefficient"))
     throw InputError(p.where("damping.coefficient"), "give either damping.restitution or damping.coefficient");
-  if (p.has("damping.restitution")) damping = contact_law::damping_restitution(p.real("damping.restitution"));
-  if (p.has("damping.coefficient")) damping = contact_law::damping_coefficient(p.real("damping.coefficient"));
+  if (p.has("damping.restitution")) damping_ = contact_law::damping_restitution(p.real("damping.restitution"));
+  if (p.has("damping.coefficient")) damping_ = contact_law::damping_coefficient(p.real("damping.coefficient"));
 
   // The materials: the scene's or the bodies' own. A given Hertz constant needs none unless
   // friction asks for Mindlin's shear stiffness.
-  const bool k_given = p.has("stiffness");
-  std::vector<contact_law::Elastic> material;
-  if (!k_given || mu.mu_s > 0) material = contact_law::body_materials(p, bodies_);
-  const contact_law::Elastic wall{p.has("wall.E") ? p.real("wall.E") : std::numeric_limits<double>::infinity(),
-                                  p.real("wall.nu")};
+  k_given_ = p.has("stiffness");
+  if (k_given_) k_ = p.real("stiffness");
+  if (!k_given_ || mu_.mu_s > 0) material_ = contact_law::body_materials(p, bodies_);
+  wall_ = {p.has("wall.E") ? p.real("wall.E") : std::numeric_limits<double>::infinity(), p.real("wall.nu")};
+  build_points();
+}
+
+void RigidCavity::on_layout_change(const LayoutChange& change, const StateView&) {
+  for (auto& b : bodies_)
+    if (b.first_node == change.body_first_node) b.num_nodes = change.body_num_nodes;
+  build_points();
+  masses_known_ = false;  // the new points' masses (restitution damping)
+  ++version_;
+}
+
+void RigidCavity::build_points() {
+  groups_ = CouplingList{};
+  weights_.clear();
+  group_body_.clear();
+  group_vertex_.clear();
+  laws_.clear();
 
   // Every vertex of the bodies' contact surfaces (a beam node; a shell node's limit point) is a
   // sphere of the largest radius (or half thickness) of the primitives it belongs to. A body
@@ -64,11 +78,11 @@ RigidCavity::RigidCavity(const InteractionArgs& a) : bodies_(a.bodies) {
     groups_.add(nodes.data(), int(nodes.size()));
     weights_.push_back(std::move(w));
     PointLaw law;
-    if (!material.empty()) law = contact_law::make_point_law(material[body], wall, radius, damping, 0.0, mu);
+    if (!material_.empty()) law = contact_law::make_point_law(material_[body], wall_, radius, damping_, 0.0, mu_);
     law.radius = law.effective_radius = radius;
-    law.damping = damping;
-    law.mu = mu;
-    if (k_given) law.k = p.real("stiffness");
+    law.damping = damping_;
+    law.mu = mu_;
+    if (k_given_) law.k = k_;
     laws_.push_back(law);
   };
   for (const auto& b : bodies_) {
@@ -87,8 +101,9 @@ RigidCavity::RigidCavity(const InteractionArgs& a) : bodies_(a.bodies) {
       add_point(std::vector<NodeWeight>(s.vertex_terms.begin() + s.vertex_offset[v], s.vertex_terms.begin() + s.vertex_offset[v + 1]), r[v]);
     ++body;
   }
-  lag_.assign(groups_.size(), PointLag{});
-  history_.assign(groups_.size(), FrictionHistory{});
+  // The points there were keep their lag and anchors; new points start without.
+  lag_.resize(groups_.size(), PointLag{});
+  history_.resize(groups_.size(), FrictionHistory{});
 }
 
 bool RigidCavity::conservative() const {

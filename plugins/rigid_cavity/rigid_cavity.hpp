@@ -47,8 +47,14 @@ class RigidCavity final : public ContactModel {
   // One record per overlapping point: body, vertex, point, normal towards the wall, gap,
   // normal and friction force.
   std::vector<ContactRecord> contacts(const StateView& state) const override;
+  // Nodes a body inserts (growth by injection) get their points; the points of the nodes there
+  // were keep their group numbers (the growing body is the last) and so their anchors.
+  bool follows_layout_changes() const override { return true; }
+  void on_layout_change(const LayoutChange& change, const StateView& committed) override;
+  std::uint64_t topology_version() const override { return version_; }
 
  private:
+  void build_points();  // one group per vertex of the bodies' contact surfaces (or node)
   // Point of group g at the state, its velocity (if the state has one), the wall's distance
   // field there at the state's time; false where the wall has no normal.
   Vec3 point(const StateView& s, int g) const;
@@ -67,6 +73,14 @@ class RigidCavity final : public ContactModel {
   TimeFunctionPtr scale_;        // R(t) = R * scale(t): a shrinking cavity
   PlaneWall wall_plane_;
   bool masses_known_ = false;
+  std::uint64_t version_ = 0;
+  // What build_points needs to give every point its law.
+  std::vector<contact_law::Elastic> material_;  // per body; empty when a given k needs none
+  contact_law::Elastic wall_;
+  contact_law::Damping damping_;
+  contact_law::FrictionCoefficients mu_;
+  bool k_given_ = false;
+  double k_ = 0;
 
   std::vector<PointLag> lag_;                 // per group, at the step's beginning
   std::vector<FrictionHistory> history_;      // per group, at the step's beginning
