@@ -90,10 +90,7 @@ Checkpoint read_checkpoint(const std::string& path, const Model& model) {
     else if (word == "X_inserted") c.state.X_inserted = std::move(v);
     else if (word == "Q_inserted") c.state.Q_inserted = std::move(v);
     else if (word.rfind("scalar:", 0) == 0) c.scalars[word.substr(7)] = v.at(0);
-    else if (word.rfind("vector:", 0) == 0) {
-      if (v.size() != std::size_t(model.num_dofs())) throw fail("'" + word + "' does not have one value per DOF");
-      c.vectors[word.substr(7)] = std::move(v);
-    }
+    else if (word.rfind("vector:", 0) == 0) c.vectors[word.substr(7)] = std::move(v);
     else throw fail("unknown entry '" + word + "'");
   }
   if (!ended) throw fail("truncated (no 'end' line)");
@@ -109,6 +106,8 @@ Checkpoint read_checkpoint(const std::string& path, const Model& model) {
   if (c.state.x.size() != 3 * n || c.state.q.size() != 4 * n || c.state.v.size() != d || c.state.a.size() != d ||
       c.state.history.size() != histories)
     throw fail("array sizes do not match the model");
+  for (const auto& [name, v] : c.vectors)  // after the layout check, which says more
+    if (v.size() != d) throw fail("'vector:" + name + "' does not have one value per DOF");
   return c;
 }
 

@@ -149,6 +149,7 @@ void NewmarkIntegrator::run(Run& run) {
     if (sys.remesh()) {
       sys.evaluate(true);
       inertia.assemble(sys);
+      stepper.extend_pseudo_acceleration(model.state());
     }
 
     // Next step: the error controller (local error ~ h^3) limited by the Newton effort.

@@ -36,6 +36,20 @@ std::vector<double> NewmarkStep::free_values(const std::vector<double>& per_dof)
   return f;
 }
 
+void NewmarkStep::extend_pseudo_acceleration(const State& s) {
+  if (!s_.generalized_alpha() || ahat_.empty() || ahat_.size() >= s.a.size()) return;
+  const Model& m = sys_.model();
+  const std::size_t old_size = ahat_.size();
+  ahat_.resize(s.a.size());
+  for (std::size_t d = old_size; d < s.a.size(); ++d) ahat_[d] = s.a[d];
+  for (int n = 0; n < m.num_nodes(); ++n) {
+    if (m.node_dofs(n) != 6 || std::size_t(m.node_first_dof(n)) < old_size) continue;
+    const int d0 = m.node_first_dof(n) + 3;
+    const Eigen::Vector3d A = dynamics::rotation_matrix(s.q.data() + 4 * n).transpose() * vec(s.a.data() + d0);
+    for (int k = 0; k < 3; ++k) ahat_[d0 + k] = A[k];
+  }
+}
+
 void NewmarkStep::begin(const State& s0, double h) {
   const Model& m = sys_.model();
   s0_ = &s0;

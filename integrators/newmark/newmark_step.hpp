@@ -54,6 +54,9 @@ class NewmarkStep {
   void commit() { ahat_ = ahat1_; }
   const std::vector<double>& pseudo_acceleration() const { return ahat_; }
   void set_pseudo_acceleration(std::vector<double> ah) { ahat_ = std::move(ah); }
+  // After a layout change that appended nodes (growth by injection): the new DOFs start from
+  // their accelerations (ah0 = a0, as at a fresh start), the others keep theirs.
+  void extend_pseudo_acceleration(const State& s);
   // The kept factorization is no longer the effective tangent's (another matrix was factorized).
   void forget_factorization() { factor_valid_ = false; }
 
