@@ -64,14 +64,16 @@ integrator:
   type: newmark
   t_end: "${ln(l_end) / lambda}"
   dt: 1.0e-5
-  gamma: 0.6                               # damps the beam's stiff rotary modes (beta = (gamma + 1/2)^2 / 4)
-  beta: 0.3025
+  # The default generalized-alpha (rho_infinity 0.9) damps the modes a step cannot resolve
+  # (the beam's stiff rotary and axial modes) while staying second-order accurate.
   damping: {ratio: 0.05, frequency: "${omega2}"}   # small subcritical viscous damping
 
 observers:
   - {type: energy}
   - {type: quantities}
   - {type: vtk, every: 50}
+  - {type: order_parameters, sheet: sheet, material: {E: "${E_f}", nu: "${nu}"}, chirality: {every: 50},
+     compute: {contact_fraction: true}}
   - {type: summary}
 
 output: out/paper/ring_in_sheet
