@@ -17,6 +17,7 @@ class DynamicsObserver : public Observer {
   explicit DynamicsObserver(const ObserverArgs& args);
   void observe(const Run& run, const StepInfo& info) override;
   void end(const Run& run, bool success) override;
+  void flush(const Run&) override { flush(); }
 
  private:
   struct Row {

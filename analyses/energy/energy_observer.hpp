@@ -21,6 +21,7 @@ class EnergyObserver : public Observer {
   explicit EnergyObserver(const ObserverArgs& args);
   void observe(const Run& run, const StepInfo& info) override;
   void end(const Run& run, bool success) override;
+  void flush(const Run&) override { flush(); }
 
   const std::string& path() const { return path_; }
 

@@ -19,6 +19,7 @@ class OrderParametersObserver : public Observer {
   explicit OrderParametersObserver(const ObserverArgs& args);
   void observe(const Run& run, const StepInfo& info) override;
   void end(const Run& run, bool success) override;
+  void flush(const Run&) override { flush(false); }
   // The last observation (step, time, every column, the phase and its reason) for summary.json.
   std::vector<SummaryItem> summary_items() const override;
 

@@ -18,6 +18,7 @@ class ProbeObserver : public Observer {
   void begin(const Run& run) override;
   void observe(const Run& run, const StepInfo& info) override;
   void end(const Run& run, bool success) override;
+  void flush(const Run&) override { flush(); }
 
   const std::vector<int>& nodes() const { return nodes_; }  // global indices, in column order
   const std::string& path() const { return path_; }

@@ -18,6 +18,7 @@ class QuantitiesObserver : public Observer {
   explicit QuantitiesObserver(const ObserverArgs& args);
   void observe(const Run& run, const StepInfo& info) override;
   void end(const Run& run, bool success) override;
+  void flush(const Run&) override { flush(); }
 
  private:
   struct Row {

@@ -87,4 +87,6 @@ void ContactPointsObserver::end(const Run& run, bool) {
     write_file_atomic((std::filesystem::path(folder_) / (stem_ + ".pvd")).string(), write_pvd(entries_), /*durable=*/false);
 }
 
+void ContactPointsObserver::flush(const Run& run) { end(run, true); }  // end only writes the .pvd
+
 }  // namespace tendril::analyses

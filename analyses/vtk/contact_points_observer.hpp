@@ -20,6 +20,7 @@ class ContactPointsObserver : public Observer {
   explicit ContactPointsObserver(const ObserverArgs& args);
   void observe(const Run& run, const StepInfo& info) override;
   void end(const Run& run, bool success) override;
+  void flush(const Run& run) override;  // the .pvd as it stands (before a periodic checkpoint)
 
   // The piece at the model's current state (public for tests).
   VtuPiece make_piece(const Model& model) const;

@@ -201,4 +201,6 @@ void VtkObserver::end(const Run& run, bool) {
     if (!o.entries.empty()) write_pvd_file(o, true);
 }
 
+void VtkObserver::flush(const Run& run) { end(run, true); }  // end only writes the .pvd
+
 }  // namespace tendril::analyses

@@ -20,6 +20,7 @@ class VtkObserver : public Observer {
   explicit VtkObserver(const ObserverArgs& args);
   void observe(const Run& run, const StepInfo& info) override;
   void end(const Run& run, bool success) override;
+  void flush(const Run& run) override;  // the .pvd as it stands (before a periodic checkpoint)
 
   const std::string& folder() const { return folder_; }
   // File stem of body b's files: <folder>/<stem>.pvd, <folder>/<stem>_<step>.vtu.

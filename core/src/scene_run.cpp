@@ -47,6 +47,9 @@ class RunImpl final : public Run {
   const std::string& scene_file() const override { return scene_.file; }
   std::vector<std::string> loaded_plugins() const override { return plugins_.loaded(); }
   bool stop_requested() const override { return g_signal != 0; }
+  void flush_observers() override {
+    for (auto& o : scene_.observers) o.observer->flush(*this);
+  }
   std::vector<std::pair<std::string, const Observer*>> observers() const override {
     std::vector<std::pair<std::string, const Observer*>> out;
     for (const auto& o : scene_.observers) out.push_back({o.name, o.observer.get()});

@@ -132,6 +132,9 @@ Resumed resume_from_checkpoint(const std::string& path, const std::string& integ
   r.damping_mass = get("damping_mass");
   r.solver_ldlt = get("solver_ldlt", false) != 0.0;
   if (auto it = cp.vectors.find("pseudo_acceleration"); it != cp.vectors.end()) r.pseudo_acceleration = it->second;
+  r.last_iterations = int(get("last_iterations", false));
+  r.last_residual = get("last_residual", false);
+  r.last_error = get("last_error", false);
   return r;
 }
 

@@ -32,6 +32,9 @@ struct Resumed {
   double work_external = 0.0, work_damping = 0.0, damping_mass = 0.0;
   bool solver_ldlt = false;
   std::vector<double> pseudo_acceleration;  // generalized-alpha's; empty if the checkpoint has none
+  // How the checkpoint's step was accepted, so the resumed run reports that step as it was.
+  int last_iterations = 0;
+  double last_residual = 0.0, last_error = 0.0;
 };
 // Restores the checkpoint's state into `sys` and returns the integrator's counters; throws
 // Error naming the file if it belongs to another integrator or lacks an entry.

@@ -307,6 +307,7 @@ void ExplicitIntegrator::run(Run& run) {
   StepInfo info;
   info.step = accepted;
   info.time = model.state().t;
+  info.dt = model.state().dt;  // a resumed run reports its first state as that step was reported
   std::string reason = stop.reason(run, model.state().t, accepted);
   info.final = !reason.empty();
   info.scalars = dynamics::step_scalars(ex.kinetic(), sys.energy(), work, 0.0);
@@ -361,7 +362,10 @@ void ExplicitIntegrator::run(Run& run) {
     info.scalars = dynamics::step_scalars(ex.kinetic(), sys.energy(), work, 0.0);
     run.step_accepted(info);
     run.set_progress(info.final ? 1.0 : stop.progress(t0, model.state().t, accepted));
-    if (!info.final && periodic.due(accepted)) periodic.write(checkpoint(), model, accepted);
+    if (!info.final && periodic.due(accepted)) {
+      run.flush_observers();  // the files hold every row up to the checkpoint
+      periodic.write(checkpoint(), model, accepted);
+    }
   }
   run.stats().stop_reason = reason;
   const double T = ex.kinetic(), U = sys.energy();

@@ -32,6 +32,11 @@ void NewmarkIntegrator::run(Run& run) {
   dynamics::Work work;
   double damping_mass = c.damping.mass;
 
+  // How the last accepted step went: a checkpoint keeps it, so a resumed run reports its first
+  // state exactly as the uninterrupted run reported that step (the outputs' rows stay identical).
+  int last_iterations = 0;
+  double last_residual = 0, last_error = 0;
+
   // --- the initial state: fresh (initial velocities, a0 from the equation of motion) or resumed ---
   if (!c.resume_from.empty()) {
     const dynamics::Resumed r = dynamics::resume_from_checkpoint(c.resume_from, "newmark", sys);
@@ -41,6 +46,7 @@ void NewmarkIntegrator::run(Run& run) {
     work.damping = r.work_damping;
     damping_mass = r.damping_mass;
     if (r.solver_ldlt) sys.solver().set_kind(Factorization::LDLT);
+    last_iterations = r.last_iterations, last_residual = r.last_residual, last_error = r.last_error;
     if (s_.generalized_alpha()) stepper.set_pseudo_acceleration(r.pseudo_acceleration);  // empty: from a
     run.log("newmark: resumed from " + c.resume_from + " at t = " + format_number(model.state().t) + ", step " +
             std::to_string(accepted));
@@ -76,7 +82,8 @@ void NewmarkIntegrator::run(Run& run) {
       cp.vectors["pseudo_acceleration"] = stepper.pseudo_acceleration();
     cp.scalars = {{"h_next", h}, {"steps", double(accepted)}, {"work_external", work.external},
                   {"work_damping", work.damping}, {"damping_mass", damping_mass},
-                  {"solver_ldlt", sys.solver().kind() == Factorization::LDLT ? 1.0 : 0.0}};
+                  {"solver_ldlt", sys.solver().kind() == Factorization::LDLT ? 1.0 : 0.0},
+                  {"last_iterations", double(last_iterations)}, {"last_residual", last_residual}, {"last_error", last_error}};
     return cp;
   };
   auto write_outputs = [&] {
@@ -90,9 +97,11 @@ void NewmarkIntegrator::run(Run& run) {
   info.step = accepted;
   info.time = model.state().t;
   info.dt = model.state().dt;
+  info.newton_iterations = last_iterations;
+  info.residual_norm = last_residual;
   std::string reason = stop.reason(run, model.state().t, accepted);
   info.final = !reason.empty();
-  energy_row(info, 0.0);
+  energy_row(info, last_error);
   run.step_accepted(info);
 
   std::string last_failure;
@@ -173,14 +182,18 @@ void NewmarkIntegrator::run(Run& run) {
     info.step = accepted;
     info.time = model.state().t;
     info.dt = h_try;
-    info.newton_iterations = r.iterations;
-    info.residual_norm = r.residual_norm;
+    info.newton_iterations = last_iterations = r.iterations;
+    info.residual_norm = last_residual = r.residual_norm;
+    last_error = r.error;
     reason = stop.reason(run, model.state().t, accepted);
     info.final = !reason.empty();
     energy_row(info, r.error);
     run.step_accepted(info);
     run.set_progress(info.final ? 1.0 : stop.progress(t0, model.state().t, accepted));
-    if (!info.final && periodic.due(accepted)) periodic.write(checkpoint(), model, accepted);
+    if (!info.final && periodic.due(accepted)) {
+      run.flush_observers();  // the files hold every row up to the checkpoint
+      periodic.write(checkpoint(), model, accepted);
+    }
   }
   stats.stop_reason = reason;
   const double T = dynamics::kinetic_energy(model, inertia), U = sys.energy();

@@ -291,13 +291,13 @@ void kill_and_resume(const fs::path& dir, const std::string& scene_text, const s
   ASSERT_EQ(r.status, 0) << r.output;
   r = tendril("run '" + scene.string() + "' --quiet --out '" + whole.string() + "'");
   ASSERT_EQ(r.status, 0) << r.output;
-  // The final state (positions, velocities, accelerations, histories, counters, work) and the
-  // final energies and probe values equal the uninterrupted run's, to the bit. (Rows the killed
-  // run had not yet flushed to its CSV files are not recovered: the files hold the rows up to
-  // the last flush and from the resume step on.)
+  // The final state (positions, velocities, accelerations, histories, counters, work) equals
+  // the uninterrupted run's, to the bit, and so do the whole energy and probe files: observers
+  // write what they have before every periodic checkpoint, so no row is missing.
   EXPECT_EQ(read(out / "checkpoint.txt"), read(whole / "checkpoint.txt"));
   EXPECT_EQ(last_row(read(out / "energy.csv")), last_row(read(whole / "energy.csv")));
-  EXPECT_EQ(last_row(read(out / "probe.csv")), last_row(read(whole / "probe.csv")));
+  EXPECT_EQ(read(out / "energy.csv"), read(whole / "energy.csv"));
+  EXPECT_EQ(read(out / "probe.csv"), read(whole / "probe.csv"));
   EXPECT_TRUE(contains(read(out / "checkpoint.txt"), "scalar:work_external")) << "the energy budget is part of the state";
 }
 

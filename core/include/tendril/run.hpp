@@ -85,6 +85,9 @@ class Run {
   virtual bool stop_requested() const { return false; }
   // The scene's observers by name, for observers that gather what others report (summary).
   virtual std::vector<std::pair<std::string, const Observer*>> observers() const { return {}; }
+  // Integrators call this just before they write a periodic checkpoint: every observer writes
+  // what it has observed, so a run killed after the checkpoint resumes with no gap in its files.
+  virtual void flush_observers() {}
   // Observers see a const Run, yet the time they spend writing belongs to the run's "output"
   // phase: the run hands them its timers, which it names when it is made.
   Timers& output_timers() const { return *output_timers_; }
@@ -112,6 +115,9 @@ class Observer {
   // Called once at the end, also after a failed run (so what was written stays readable).
   // `success`: the run finished; run.stats().outcome says how it ended otherwise.
   virtual void end(const Run&, bool success) { (void)success; }
+  // Write everything observed so far to the files (atomically), now rather than at the next
+  // flush interval: called before a periodic checkpoint. Nothing to do by default.
+  virtual void flush(const Run&) {}
   // What this observer contributes to the run's summary (its latest values); none by default.
   virtual std::vector<SummaryItem> summary_items() const { return {}; }
 };
