@@ -6,40 +6,12 @@
 #include <tendril/error.hpp>
 
 #include <contact_law/body_materials.hpp>
+#include <contact_law/node_masses.hpp>
 
 #include "contact_area.hpp"
 
 namespace tendril::hertz_coulomb {
 namespace {
-
-// Nodal translational masses from the elements' local mass matrices (row sums).
-class MassSink final : public LocalSink {
- public:
-  MassSink(const CouplingList& groups, const StateView& s, std::vector<double>& mass) : groups_(groups), s_(s), mass_(mass) {
-    request_.energy = false;
-    request_.force = false;
-    request_.tangent = true;
-  }
-  void add(int group, const double*, const double* M) override {
-    if (!M) return;
-    const int* nodes = groups_.group(group);
-    const int n = groups_.group_size(group);
-    std::vector<int> offset(n + 1, 0);
-    for (int k = 0; k < n; ++k) offset[k + 1] = offset[k] + s_.dofs(nodes[k]);
-    const int m = offset[n];
-    for (int k = 0; k < n; ++k) {
-      double row = 0;  // x translation row of node k against every translation
-      for (int l = 0; l < n; ++l) row += M[std::size_t(offset[k]) * m + offset[l]];
-      mass_[nodes[k]] += row;
-    }
-  }
-  void add_energy(int, double) override {}
-
- private:
-  const CouplingList& groups_;
-  const StateView& s_;
-  std::vector<double>& mass_;
-};
 
 // `pairs: [filament-sheet, ...]`, or the map of switches `pairs: {sheet_sheet: false}`.
 PairSelection pair_selection(const Params& p) {
@@ -123,12 +95,7 @@ std::vector<Vec3> HertzCoulomb::vertex_velocities(const StateView& s) const {
 
 void HertzCoulomb::node_masses(const StateView& s) {
   masses_known_ = true;
-  std::vector<double> node_mass(s.num_nodes, 0.0);
-  for (const auto& b : bodies_) {
-    if (!b.element || !b.element->has_mass()) continue;
-    MassSink sink(b.element->couplings(), s, node_mass);
-    const_cast<Element*>(b.element)->mass(s, sink);
-  }
+  const std::vector<double> node_mass = contact_law::node_masses(bodies_, s);
   vertex_mass_.assign(geometry_.num_vertices(), 0.0);
   for (int v = 0; v < geometry_.num_vertices(); ++v) {
     int count = 0;

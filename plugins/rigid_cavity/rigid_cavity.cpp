@@ -7,8 +7,8 @@
 #include <tendril/error.hpp>
 
 #include <contact_law/body_materials.hpp>
+#include <contact_law/node_masses.hpp>
 
-#include "point_masses.hpp"
 
 namespace tendril::cavity {
 namespace {
@@ -142,7 +142,7 @@ PointResult RigidCavity::result_at(const StateView& s, int g) const {
 
 void RigidCavity::begin_step(const StateView& s, const StepContext&) {
   if (!masses_known_ && !laws_.empty() && laws_[0].damping.kind == contact_law::Damping::Kind::restitution) {
-    const std::vector<double> m = node_masses(bodies_, s);
+    const std::vector<double> m = contact_law::node_masses(bodies_, s);
     for (int g = 0; g < groups_.size(); ++g) {
       double mass = 0;
       for (int k = 0; k < groups_.group_size(g); ++k) mass += weights_[g][k] * m[groups_.group(g)[k]];

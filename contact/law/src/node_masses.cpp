@@ -1,6 +1,6 @@
-#include "point_masses.hpp"
+#include "contact_law/node_masses.hpp"
 
-namespace tendril::cavity {
+namespace tendril::contact_law {
 namespace {
 
 // Collects the row sums of the x-translation rows of the local mass matrices.
@@ -44,4 +44,4 @@ std::vector<double> node_masses(const std::vector<BodyRef>& bodies, const StateV
   return mass;
 }
 
-}  // namespace tendril::cavity
+}  // namespace tendril::contact_law
