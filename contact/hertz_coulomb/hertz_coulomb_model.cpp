@@ -266,7 +266,7 @@ std::vector<double> HertzCoulomb::save_history() const {
   std::vector<double> h = {dissipated_friction_, dissipated_damping_, double(committed_.size())};
   for (const auto& [key, c] : committed_) {
     h.insert(h.end(), {double(std::get<0>(key)), double(std::get<1>(key)), double(std::get<2>(key))});
-    h.insert(h.end(), {c.history.anchor.x(), c.history.anchor.y(), c.history.anchor.z(), c.history.sliding ? 1.0 : 0.0});
+    contact_law::append_history(c.history, h);  // the anchor, in the law's checkpoint form
     h.insert(h.end(), {c.x_rel.x(), c.x_rel.y(), c.x_rel.z()});
   }
   return h;
@@ -281,11 +281,12 @@ void HertzCoulomb::load_history(const std::vector<double>& h) {
   dissipated_friction_ = h[0];
   dissipated_damping_ = h[1];
   const std::size_t n = std::size_t(h[2]);
-  for (std::size_t k = 0, o = 3; k < n; ++k, o += 10) {
+  constexpr int per_contact = 3 + contact_law::history_values + 3;  // key, anchor, relative position
+  for (std::size_t k = 0, o = 3; k < n; ++k, o += per_contact) {
     Committed c;
-    c.history.anchor = Vec3(h[o + 3], h[o + 4], h[o + 5]);
-    c.history.sliding = h[o + 6] != 0;
-    c.x_rel = Vec3(h[o + 7], h[o + 8], h[o + 9]);
+    c.history = contact_law::read_history(h.data() + o + 3);
+    const std::size_t x = o + 3 + contact_law::history_values;
+    c.x_rel = Vec3(h[x], h[x + 1], h[x + 2]);
     committed_[{int(h[o]), int(h[o + 1]), int(h[o + 2])}] = c;
   }
 }
