@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include <tendril/column_table.hpp>
 #include <tendril/flush_clock.hpp>
 #include <tendril/run.hpp>
 
@@ -20,16 +21,11 @@ class DynamicsObserver : public Observer {
   void flush(const Run&) override { flush(); }
 
  private:
-  struct Row {
-    std::string lead;            // step,t,dt,newton_iterations
-    std::vector<double> values;  // by column; NaN: not reported in this row
-  };
   void flush();
 
   std::string path_;
   FlushClock clock_;
-  std::vector<std::string> columns_;
-  std::vector<Row> rows_;
+  ColumnTable table_;
   bool started_ = false;
 };
 

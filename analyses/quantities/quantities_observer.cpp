@@ -1,10 +1,6 @@
 #include "quantities_observer.hpp"
 
-#include <algorithm>
-#include <cmath>
-#include <cstdlib>
 #include <filesystem>
-#include <limits>
 
 #include <tendril/output.hpp>
 #include <tendril/timers.hpp>
@@ -13,7 +9,8 @@ namespace tendril::analyses {
 
 QuantitiesObserver::QuantitiesObserver(const ObserverArgs& args)
     : path_(output_path(args.output_dir, args.params.string("file"), args.params.where("file"))),
-      clock_(args.params.real("flush_interval")) {}
+      clock_(args.params.real("flush_interval")),
+      table_({"step", "time", "load_factor"}) {}
 
 void QuantitiesObserver::observe(const Run& run, const StepInfo& info) {
   ScopedTimer timer(run.output_timers(), "output");
@@ -21,34 +18,15 @@ void QuantitiesObserver::observe(const Run& run, const StepInfo& info) {
   const StateView view = model.view();
   if (!started_) {
     started_ = true;
-    const CsvRows old = info.step > 0 ? read_rows_before(path_, info.step) : CsvRows{};
-    if (old.columns.size() >= 3 && old.columns[1] == "time" && old.columns[2] == "load_factor") {
-      for (std::size_t c = 3; c < old.columns.size(); ++c) columns_.push_back(old.columns[c]);
-      for (const auto& f : old.rows) {
-        Row r;
-        r.lead = f[0] + "," + f[1] + "," + f[2];
-        for (std::size_t c = 3; c < f.size(); ++c)
-          r.values.push_back(f[c].empty() ? std::numeric_limits<double>::quiet_NaN() : std::strtod(f[c].c_str(), nullptr));
-        rows_.push_back(std::move(r));
-      }
-    }
+    if (info.step > 0) table_.resume_from(path_, info.step);
   }
-  Row row;
-  row.lead = std::to_string(info.step) + "," + format_double(info.time) + "," + format_double(info.load_factor);
-  auto put = [&](const std::string& name, double value) {
-    const auto it = std::find(columns_.begin(), columns_.end(), name);
-    const std::size_t c = std::size_t(it - columns_.begin());
-    if (it == columns_.end()) columns_.push_back(name);
-    row.values.resize(columns_.size(), std::numeric_limits<double>::quiet_NaN());
-    row.values[c] = value;
-  };
+  table_.begin_row(std::to_string(info.step) + "," + format_double(info.time) + "," + format_double(info.load_factor));
   for (const Body& b : model.bodies())
-    for (const auto& [name, value] : b.element->quantities(view)) put(b.name + "." + name, value);
+    for (const auto& [name, value] : b.element->quantities(view)) table_.put(b.name + "." + name, value);
   for (const Interaction& in : model.interactions())
     if (in.model)
-      for (const auto& [name, value] : in.model->quantities(view)) put(in.name + "." + name, value);
-  for (const auto& [name, value] : info.scalars) put("integrator." + name, value);
-  rows_.push_back(std::move(row));
+      for (const auto& [name, value] : in.model->quantities(view)) table_.put(in.name + "." + name, value);
+  for (const auto& [name, value] : info.scalars) table_.put("integrator." + name, value);
   if (clock_.due()) flush();
 }
 
@@ -58,15 +36,7 @@ void QuantitiesObserver::end(const Run& run, bool) {
 }
 
 void QuantitiesObserver::flush() {
-  std::string text = "step,time,load_factor";
-  for (const auto& c : columns_) text += "," + c;
-  text += "\n";
-  for (const Row& r : rows_) {
-    text += r.lead;
-    for (std::size_t c = 0; c < columns_.size(); ++c)
-      text += "," + (c < r.values.size() && !std::isnan(r.values[c]) ? format_double(r.values[c]) : std::string());
-    text += "\n";
-  }
+  const std::string text = table_.text();
   clock_.write([&] {
     make_directories(std::filesystem::path(path_).parent_path().string());
     write_file_atomic(path_, text, /*durable=*/false);

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include <tendril/column_table.hpp>
 #include <tendril/flush_clock.hpp>
 #include <tendril/run.hpp>
 
@@ -21,17 +22,12 @@ class QuantitiesObserver : public Observer {
   void flush(const Run&) override { flush(); }
 
  private:
-  struct Row {
-    std::string lead;             // step,time,load_factor
-    std::vector<double> values;   // by column; NaN: not reported in this row
-  };
   void flush();
   bool started_ = false;  // a resumed run (first step > 0) keeps the file's earlier rows
 
   std::string path_;
   FlushClock clock_;
-  std::vector<std::string> columns_;
-  std::vector<Row> rows_;
+  ColumnTable table_;
 };
 
 }  // namespace tendril::analyses

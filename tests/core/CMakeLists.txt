@@ -9,6 +9,7 @@ tendril_add_test(test_core SOURCES
   test_nonsymmetric.cpp
   test_so3.cpp
   test_time_function.cpp
+  test_column_table.cpp
   test_params.cpp
   test_scene_errors.cpp
   test_overrides.cpp
