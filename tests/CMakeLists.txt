@@ -4,7 +4,7 @@ include(GoogleTest)
 # The fast unit tests of the kernel, the observers and the truss (ctest label "unit", ninja
 # target unit_tests): what scripts/test also runs under ASan + UBSan.
 set(TENDRIL_UNIT_TESTS test_core test_core_linalg core_ties_test test_analyses truss_bar_test truss_scene_test
-    static_settings_test)
+    static_settings_test newmark_gmres_test)
 
 # tendril_add_test(<name> SOURCES ... [LIBRARIES ...]): one gtest executable, tests discovered.
 function(tendril_add_test name)

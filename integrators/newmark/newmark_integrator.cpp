@@ -74,6 +74,8 @@ void NewmarkIntegrator::run(Run& run) {
   dynamics::StopRule stop(c);
   auto energy_row = [&](StepInfo& info, double err) {
     info.scalars = dynamics::step_scalars(dynamics::kinetic_energy(model, inertia), sys.energy(), work, err);
+    if (s_.tangent == NewmarkSettings::Tangent::Krylov)  // cumulative, as the summary's factorizations
+      info.scalars.emplace_back("gmres_iterations", double(stepper.krylov_iterations_));
   };
   auto checkpoint = [&] {
     dynamics::Checkpoint cp{"newmark", sys.save(), {}, {}};
@@ -122,7 +124,9 @@ void NewmarkIntegrator::run(Run& run) {
     const bool too_inaccurate = r.converged && s_.adaptive && r.error > 1.0;
     if (!r.converged || too_inaccurate) {
       transaction.reject();
-      stepper.forget_factorization();  // newton: reuse: the retry starts from a fresh one
+      // newton: reuse: the retry starts from a fresh factorization. newton: krylov keeps it as the
+      // preconditioner (GMRES tells when it no longer fits).
+      if (s_.tangent != NewmarkSettings::Tangent::Krylov) stepper.forget_factorization();
       ++stats.rejected_steps;
       after_rejection = true;
       last_failure = r.converged ? "local error " + format_number(r.error) + " x tolerance" : r.failure;
@@ -164,7 +168,11 @@ void NewmarkIntegrator::run(Run& run) {
     // Next step: the error controller (local error ~ h^3) limited by the Newton effort.
     if (s_.adaptive) {
       double f = r.error > 0 ? 0.9 * std::pow(r.error, -1.0 / 3.0) : 2.0;
-      if (s_.tangent != NewmarkSettings::Tangent::Reuse) {
+      if (s_.tangent == NewmarkSettings::Tangent::Krylov) {
+        // Inexact Newton: its effort is the factorizations and GMRES products; a step that had
+        // to factorize does not grow.
+        if (r.factorizations > 0) f = std::min(f, 1.0);
+      } else if (s_.tangent != NewmarkSettings::Tangent::Reuse) {
         if (r.iterations > s_.desired_iterations) f = std::min(f, std::sqrt(double(s_.desired_iterations) / r.iterations));
       } else {
         // Modified Newton converges linearly by design: its effort is the factorizations. A
@@ -200,6 +208,9 @@ void NewmarkIntegrator::run(Run& run) {
   run.log("newmark: " + reason + " at t = " + format_number(model.state().t) + "; kinetic " + format_number(T) + ", internal " + format_number(U) +
           ", external work " + format_number(work.external) + ", damping work " + format_number(work.damping) + ", balance " +
           format_number(T + U + work.damping - work.external));
+  if (s_.tangent == NewmarkSettings::Tangent::Krylov)
+    run.log("newmark: " + std::to_string(stats.factorizations) + " factorizations, " +
+            std::to_string(stepper.krylov_iterations_) + " GMRES iterations preconditioned by them");
   write_outputs();
 }
 

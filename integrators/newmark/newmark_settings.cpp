@@ -28,12 +28,21 @@ Schema newmark_schema() {
   s.string("newton", "full: factorize the effective tangent every iteration; modified: once per step; reuse: "
                      "keep the factorization across iterations and steps, refreshed when the residual "
                      "contracts by less than tangent_reuse.contraction per iteration, the step size changed "
-                     "by more than 20 % since it was made, or a step was rejected")
-      .one_of({"full", "modified", "reuse"})
+                     "by more than 20 % since it was made, or a step was rejected; krylov: assemble the "
+                     "tangent every iteration and solve it by GMRES preconditioned with the kept "
+                     "factorization, factorizing anew only when GMRES does not converge")
+      .one_of({"full", "modified", "reuse", "krylov"})
       .defaults(std::string("full"));
   s.real("tangent_reuse.contraction", "-", "with newton: reuse, factorize anew when |r_k| > this * |r_k-1|")
       .defaults(0.5)
       .greater_than(0.0);
+  s.real("krylov.tolerance", "-", "with newton: krylov, GMRES's relative residual |r - S d| / |r|")
+      .defaults(1e-3)
+      .greater_than(0.0)
+      .less_than(1.0);
+  s.integer("krylov.max_iterations", "with newton: krylov, GMRES iterations before the tangent is factorized anew")
+      .defaults(std::int64_t(20))
+      .at_least(1);
   s.integer("max_iterations", "Newton iterations before the step is rejected").defaults(std::int64_t(12)).at_least(1);
   s.real("tolerance", "-", "converged when |residual| <= tolerance * max(|f_ext|, |g incl. reactions|, |inertia|)")
       .defaults(1e-8)
@@ -78,7 +87,8 @@ NewmarkSettings read_settings(const Params& p) {
     s.gamma = p.has("gamma") ? p.real("gamma") : 0.5;
   }
   const std::string& newton = p.string("newton");
-  s.tangent = newton == "reuse" ? NewmarkSettings::Tangent::Reuse
+  s.tangent = newton == "reuse"    ? NewmarkSettings::Tangent::Reuse
+              : newton == "krylov" ? NewmarkSettings::Tangent::Krylov
               : newton == "modified" ? NewmarkSettings::Tangent::Modified
                                      : NewmarkSettings::Tangent::Full;
   s.modified_newton = s.tangent == NewmarkSettings::Tangent::Modified;
@@ -86,6 +96,8 @@ NewmarkSettings read_settings(const Params& p) {
   if (!(s.reuse_contraction < 1.0))
     throw InputError(p.where("tangent_reuse.contraction"), "must be below 1: a residual that does not shrink "
                                                            "would be accepted as progress");
+  s.krylov_tolerance = p.real("krylov.tolerance");
+  s.krylov_max_iterations = int(p.integer("krylov.max_iterations"));
   s.max_iterations = int(p.integer("max_iterations"));
   s.tolerance = p.real("tolerance");
   s.increment_tolerance = p.real("increment_tolerance");

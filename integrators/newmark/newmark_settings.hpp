@@ -20,9 +20,11 @@ struct NewmarkSettings {
   bool generalized_alpha() const { return alpha_m != alpha_f; }
   // full: factorize every iteration; modified: once per step; reuse: keep the factorization
   // across iterations and steps until Newton contracts too slowly (newmark_step.cpp).
-  enum class Tangent { Full, Modified, Reuse } tangent = Tangent::Full;
+  enum class Tangent { Full, Modified, Reuse, Krylov } tangent = Tangent::Full;
   bool modified_newton = false;     // Tangent::Modified
   double reuse_contraction = 0.5;   // reuse: refactorize when |r_k| > this * |r_k-1|
+  double krylov_tolerance = 1e-3;   // krylov: GMRES's relative residual
+  int krylov_max_iterations = 20;   // krylov: GMRES iterations before factorizing anew
   int max_iterations = 12;
   double tolerance = 1e-8;            // relative residual
   double increment_tolerance = 1e-12; // relative Newton correction

@@ -1,5 +1,7 @@
 #include "newmark_step.hpp"
 
+#include "preconditioned_gmres.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -165,9 +167,8 @@ void NewmarkStep::residual(std::vector<double>& r, double& scale) {
   scale = std::max({norm(sys_.external_force()), norm(sys_.internal_force_all_dofs()), norm(Ma)});
 }
 
-bool NewmarkStep::factorize(std::string& why) {
+void NewmarkStep::build_effective(SparseMatrix& S) {
   const SparseMatrix& K = sys_.tangent();
-  SparseMatrix& S = sys_.scratch_matrix();
   if (S.pattern_id != K.pattern_id) S = K;
   S.value = K.value;
   const double h = h_, b = s_.beta, g = s_.gamma;
@@ -187,9 +188,16 @@ bool NewmarkStep::factorize(std::string& why) {
     // the Newton iterations, which then converge linearly.
     inertia_.add_rotational(S, sys_.model(), cm);
   }
+}
+
+bool NewmarkStep::factorize(std::string& why) {
+  const SparseMatrix& K = sys_.tangent();
+  SparseMatrix& S = sys_.scratch_matrix();
+  build_effective(S);
+  const double h = h_;
   FactorResult f = sys_.factorize(S);
   ++run_.stats().factorizations;
-  factor_valid_ = f.ok, factor_pattern_ = K.pattern_id, factor_h_ = h;
+  factor_valid_ = f.ok, factor_pattern_ = K.pattern_id, factor_h_ = h, factor_n_ = S.n;
   if (!f.ok && s_.indefinite_ldlt && sys_.solver().kind() == Factorization::Cholesky) {
     // Geometric stiffness (compression, non-equilibrium moments in the rotation chart) can
     // outweigh the inertia at large steps; Newton does not need a definite matrix. Continue
@@ -235,6 +243,28 @@ double NewmarkStep::roundoff_floor() const {
     x2 += x * x;
   }
   return 1e3 * std::numeric_limits<double>::epsilon() * std::sqrt(x2);
+}
+
+// newton: krylov keeps the factorization as a preconditioner: every iteration assembles the
+// effective tangent and solves it by GMRES preconditioned with the kept factorization (made at
+// an earlier iterate, step size or contact set). Only when GMRES does not reach
+// krylov.tolerance in krylov.max_iterations (the tangent has drifted too far from the kept one),
+// or there is no factorization of this many equations, is the tangent factorized anew.
+bool NewmarkStep::krylov_solve(const std::vector<double>& r, std::vector<double>& d) {
+  const int n = int(r.size());
+  if (!factor_valid_ || factor_n_ != n) return false;
+  build_effective(effective_);
+  std::vector<double> in(std::size_t(n), 0.0), out(std::size_t(n), 0.0);
+  const GmresResult g = preconditioned_gmres(
+      n, [&](const double* x, double* y) { effective_.multiply(x, y); },
+      [&](const double* x, double* y) {
+        in.assign(x, x + n);
+        sys_.solve(in, out);
+        std::copy(out.begin(), out.end(), y);
+      },
+      r, d, s_.krylov_tolerance, s_.krylov_max_iterations);
+  krylov_iterations_ += g.iterations;
+  return g.converged;
 }
 
 // newton: reuse is modified Newton with automatic refresh: the factorization of the effective
@@ -287,12 +317,13 @@ StepResult NewmarkStep::solve(const State& s0, double h) {
   std::vector<double> r, d;
   double last_correction = 0.0, r_previous = 0.0;
   using Tangent = NewmarkSettings::Tangent;
-  const bool reuse = s_.tangent == Tangent::Reuse;
+  const bool reuse = s_.tangent == Tangent::Reuse, krylov = s_.tangent == Tangent::Krylov;
   for (int k = 0;; ++k) {
     update_kinematics();
-    // Full Newton assembles the tangent in every iteration, modified Newton in the first;
-    // reuse only when it factorizes (decided below, after the residual) or for K_p.
-    const bool tangent_now = s_.tangent == Tangent::Full || k == 0 && (s_.tangent == Tangent::Modified || c_stiff_ > 0);
+    // Full Newton and Krylov assemble the tangent in every iteration, modified Newton in the
+    // first; reuse only when it factorizes (decided below, after the residual) or for K_p.
+    const bool tangent_now =
+        s_.tangent == Tangent::Full || krylov || k == 0 && (s_.tangent == Tangent::Modified || c_stiff_ > 0);
     try {
       sys_.evaluate(tangent_now);
     } catch (const Error& e) {
@@ -324,7 +355,14 @@ StepResult NewmarkStep::solve(const State& s0, double h) {
     const bool refactorize = reuse ? needs_factorization(k, res.residual_norm, r_previous, s_.tolerance * scale)
                                    : s_.tangent == Tangent::Full || k == 0;
     r_previous = res.residual_norm;
-    if (refactorize && n > 0) {
+    bool solved = false;
+    if (krylov && n > 0) {
+      solved = krylov_solve(r, d);
+      if (!solved) {
+        ++res.factorizations;
+        if (!factorize(res.failure)) return res;
+      }
+    } else if (refactorize && n > 0) {
       if (!tangent_now) {
         try {
           sys_.evaluate(true);
@@ -336,7 +374,7 @@ StepResult NewmarkStep::solve(const State& s0, double h) {
       ++res.factorizations;
       if (!factorize(res.failure)) return res;
     }
-    if (n > 0) sys_.solve(r, d);
+    if (n > 0 && !solved) sys_.solve(r, d);
     sys_.apply_increment(d);
     for (int e = 0; e < n; ++e) total[e] += d[e];
     last_correction = norm(d);

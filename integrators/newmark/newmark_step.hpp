@@ -72,7 +72,12 @@ class NewmarkStep {
   // f_ext - g - inertia - damping over the free equations; also the force scale.
   void residual(std::vector<double>& r, double& scale);
   void damping_force(const std::vector<double>& v_free, bool end_of_step, std::vector<double>& f) const;
+  // S = the effective tangent (stiffness, damping, inertia) at the current iterate and h.
+  void build_effective(SparseMatrix& S);
   bool factorize(std::string& why);
+  // newton: krylov: d from GMRES on the effective tangent preconditioned by the kept
+  // factorization; false when there is none or GMRES did not converge (rule in newmark_step.cpp).
+  bool krylov_solve(const std::vector<double>& r, std::vector<double>& d);
   // newton: reuse: whether iteration k needs a new factorization (rule in newmark_step.cpp).
   bool needs_factorization(int k, double r, double r_previous, double target) const;
   // S += the exact linearization of the rotational inertia and mass-damping moments (full S).
@@ -96,6 +101,10 @@ class NewmarkStep {
   bool factor_valid_ = false;
   std::uint64_t factor_pattern_ = 0;
   double factor_h_ = 0.0;
+  int factor_n_ = -1;            // its number of equations
+  SparseMatrix effective_;       // newton: krylov: the effective tangent GMRES solves
+ public:
+  long long krylov_iterations_ = 0;  // GMRES iterations (products with the effective tangent)
 };
 
 }  // namespace tendril::newmark

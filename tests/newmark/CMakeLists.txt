@@ -15,6 +15,10 @@ target_link_libraries(newmark_growth_measure PRIVATE tendril_core)
 target_include_directories(newmark_growth_measure PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 add_dependencies(newmark_growth_measure tendril_newmark tendril_static tendril_reissner_beam tendril_rigid_cavity)
 
+# The Krylov solver of newton: krylov, on matrices with known spectra.
+tendril_add_test(newmark_gmres_test SOURCES gmres_test.cpp ${PROJECT_SOURCE_DIR}/integrators/newmark/preconditioned_gmres.cpp)
+target_include_directories(newmark_gmres_test PRIVATE ${PROJECT_SOURCE_DIR}/integrators/newmark)
+
 tendril_add_test(newmark_growth_contact_test SOURCES growth_contact_test.cpp)
 add_dependencies(newmark_growth_contact_test tendril_newmark tendril_static tendril_reissner_beam tendril_rigid_cavity)
 

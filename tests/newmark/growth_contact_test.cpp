@@ -4,7 +4,8 @@
 // self-contact at the static path's l* (to 1e-3: growth at lambda = 2/s is quasi-static for
 // this ring, whose lowest frequency is ~1e4 rad/s) in at most 2000 steps; with constant
 // average acceleration the same run took about 65,000. newton: reuse must follow the same
-// path within the integrator's tolerance with fewer factorizations.
+// path within the integrator's tolerance with fewer factorizations, and newton: krylov (GMRES
+// preconditioned by a kept factorization) with at most 0.3 factorizations per accepted step.
 #include <cstdio>
 
 #include <gtest/gtest.h>
@@ -35,6 +36,11 @@ TEST(GrowthToContact, DynamicRunReachesTheStaticFirstContactInFewSteps) {
   print("newmark, newton: reuse", reuse);
   EXPECT_NEAR(reuse.l, full.l, 1e-3);
   EXPECT_LT(2 * reuse.stats.factorizations, full.stats.factorizations);
+
+  const Contact krylov = first_contact(newmark("newton: krylov"));
+  print("newmark, newton: krylov", krylov);
+  EXPECT_NEAR(krylov.l, full.l, 1e-3);
+  EXPECT_LE(krylov.stats.factorizations, 0.3 * krylov.stats.steps);
 }
 
 }  // namespace
