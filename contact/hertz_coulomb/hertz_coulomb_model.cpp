@@ -46,7 +46,7 @@ HertzCoulomb::HertzCoulomb(const InteractionArgs& a) : bodies_(a.bodies), geomet
 
   CapsuleSet capsules;
   SheetSet sheets;
-  double min_size = INFINITY, max_radius = 0;
+  double min_size = INFINITY, max_radius = 0, max_thickness = 0;
   for (const auto& s : geometry_.segments()) {
     capsules.vertices.push_back({s.v0, s.v1});
     capsules.radius.push_back(s.radius);
@@ -61,14 +61,18 @@ HertzCoulomb::HertzCoulomb(const InteractionArgs& a) : bodies_(a.bodies), geomet
     sheets.thickness.push_back(t.thickness);
     sheets.body.push_back(t.body);
     min_size = std::min(min_size, 0.5 * t.thickness);
+    max_thickness = std::max(max_thickness, t.thickness);
   }
   const PairSelection selection = pair_selection(p);
   const double skin = p.has("skin") ? p.real("skin") : (std::isfinite(min_size) ? 0.5 * min_size : 0.0);
   const double arclength = p.has("self_exclusion.arclength") ? p.real("self_exclusion.arclength") : 4 * max_radius;
   search_ = std::make_unique<CandidateSearch>(std::move(capsules), std::move(sheets), selection, skin);
   const int rings = int(p.integer("self_exclusion.rings"));
+  sheet_exclusion_distance_ = p.has("self_exclusion.distance") ? p.real("self_exclusion.distance") : 2 * max_thickness;
   search_->set_exclusion([this, arclength](int i, int j) { return geometry_.arclength_between(i, j) < arclength; },
-                         [this, rings](int i, int j) { return geometry_.triangles_adjacent(i, j, rings); });
+                         [this, rings](int i, int j) {
+                           return geometry_.triangles_adjacent(i, j, rings) || sheet_reference_.excluded(i, j);
+                         });
 }
 
 std::vector<Vec3> HertzCoulomb::vertex_positions(const double* x) const {
@@ -126,6 +130,9 @@ const PairLaw& HertzCoulomb::law(PairType type, int body_a, int body_b) {
 void HertzCoulomb::begin_step(const StateView& s, const StepContext& ctx) {
   if (!masses_known_ && damping_.kind == Damping::Kind::restitution) node_masses(s);
   geometry_.refresh(s);
+  if (!sheet_reference_.built() && search_->selection().sheet_sheet && s.X)
+    sheet_reference_ = SheetReferenceExclusion(vertex_positions(s.X), search_->sheets().vertices, search_->sheets().body,
+                                               sheet_exclusion_distance_);
   const std::vector<Vec3> x = vertex_positions(s.x);
   const std::vector<Vec3> vel = vertex_velocities(s);
   if (ctx.sweep_to) {

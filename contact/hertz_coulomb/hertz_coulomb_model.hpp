@@ -20,6 +20,7 @@
 #include <tendril/interaction.hpp>
 
 #include "candidate_search.hpp"
+#include "self_exclusion.hpp"
 #include "pair_contact.hpp"
 #include "step_admissibility.hpp"
 
@@ -74,6 +75,10 @@ class HertzCoulomb final : public ContactModel {
   std::vector<BodyRef> bodies_;
   ContactGeometry geometry_;
   std::unique_ptr<CandidateSearch> search_;
+  // Sheet triangles closer than sheet_exclusion_distance_ in the reference configuration
+  // (built at the first step, from the reference positions).
+  SheetReferenceExclusion sheet_reference_;
+  double sheet_exclusion_distance_ = 0.0;
   std::vector<Elastic> material_;  // per body
   FrictionCoefficients mu_;
   Damping damping_;

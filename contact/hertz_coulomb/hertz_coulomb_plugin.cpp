@@ -22,6 +22,10 @@ void register_types(tendril::Registry& r) {
   s.real("damping.coefficient", "N s/m", "Kelvin–Voigt linear dashpot coefficient").at_least(0).optional();
   s.real("skin", "m", "candidate search skin (default: half the smallest radius or half thickness)").at_least(0).optional();
   s.real("self_exclusion.arclength", "m", "capsules of one filament closer than this along it never collide (default 4 r)").at_least(0).optional();
+  s.real("self_exclusion.distance", "m", "triangles of one sheet closer than this in the reference configuration never "
+                                         "collide (default 2 h, the largest thickness; 0: none)")
+      .at_least(0)
+      .optional();
   s.integer("self_exclusion.rings", "sheet triangles sharing a vertex (1) or within two rings (2) never collide").defaults(std::int64_t{1});
   s.boolean("admissibility.check", "refuse (reject and shrink) steps in which a contact penetrates too deep or a primitive passes through another").defaults(true);
   s.real("admissibility.max_penetration", "-", "largest overlap a step may reach, as a fraction of min(r, h) of the pair").greater_than(0).less_than(1).defaults(0.5);

@@ -1,9 +1,12 @@
 #pragma once
 // Which primitives of one body never collide with each other: neighbours along a filament
 // within a given arclength (their capsules overlap by construction at the joints), and sheet
-// triangles that share a vertex (the one-ring of any of their vertices).
+// triangles that share a vertex (the one-ring of any of their vertices), and sheet triangles
+// that lie closer than a few thicknesses in the reference configuration.
 #include <array>
 #include <vector>
+
+#include "closest_pair.hpp"
 
 namespace tendril::hertz_coulomb {
 
@@ -39,6 +42,26 @@ class SheetExclusion {
 
  private:
   std::vector<Triangle> triangles_;
+};
+
+// Triangles of one sheet whose middle surfaces are closer than `distance` in the reference
+// (stress-free) configuration never collide: a thick sheet's neighbouring triangles would
+// otherwise overlap (gap = distance - h < 0 wherever edges are shorter than h) and press on
+// each other at rest, and a sheet cannot fold onto itself within about pi h / 2 of geodesic
+// distance. For each triangle, the sorted ids of such triangles of the same body.
+class SheetReferenceExclusion {
+ public:
+  SheetReferenceExclusion() = default;
+  // `points`: reference positions of the sheet points; `triangles`, `body`: as in SheetSet.
+  SheetReferenceExclusion(const std::vector<Vec3>& points, const std::vector<std::array<int, 3>>& triangles,
+                          const std::vector<int>& body, double distance);
+  bool built() const { return built_; }
+  bool excluded(int i, int j) const;
+  std::size_t pairs() const;  // excluded (unordered) pairs
+
+ private:
+  bool built_ = false;
+  std::vector<std::vector<int>> near_;
 };
 
 }  // namespace tendril::hertz_coulomb

@@ -4,11 +4,13 @@
 // the tree is refit while it stays tight.
 #include <cmath>
 #include <random>
+#include <array>
 #include <set>
 
 #include <gtest/gtest.h>
 
 #include "candidate_search.hpp"
+#include "self_exclusion.hpp"
 #include "pair_contact.hpp"
 
 namespace hc = tendril::hertz_coulomb;
@@ -188,4 +190,25 @@ TEST(CandidateSearch, CallerExclusionReplacesTheBuiltInOne) {
   const auto pairs = as_set(search.pairs(PairType::capsule_capsule));
   for (int i = 0; i < 80; ++i) EXPECT_TRUE(pairs.count({std::min(i, (i + 1) % 80), std::max(i, (i + 1) % 80)})) << i;
   EXPECT_TRUE(search.pairs(PairType::sheet_sheet).empty());
+}
+
+// SheetReferenceExclusion: two parallel unit triangles one above the other at distance 1 (the
+// closest points are the faces', exactly 1 apart) are excluded from self contact when the
+// exclusion distance exceeds 1 and not below it, and never when they are on different sheets.
+TEST(SheetReferenceExclusion, ExcludesTrianglesOfOneSheetCloserThanTheDistanceInTheReference) {
+  using tendril::hertz_coulomb::SheetReferenceExclusion;
+  using tendril::hertz_coulomb::Vec3;
+  const std::vector<Vec3> points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {0, 1, 1}, {5, 0, 0}, {6, 0, 0}, {5, 1, 0}};
+  const std::vector<std::array<int, 3>> triangles = {{0, 1, 2}, {3, 4, 5}, {6, 7, 8}};
+  for (double d : {0.99, 1.01, 3.99}) {
+    const SheetReferenceExclusion one(points, triangles, {0, 0, 0}, d);
+    EXPECT_EQ(one.excluded(0, 1), d > 1) << d;
+    EXPECT_EQ(one.excluded(1, 0), d > 1) << d;
+    EXPECT_FALSE(one.excluded(0, 2)) << d;  // 4 apart (edge to vertex)
+    EXPECT_EQ(one.pairs(), d > 1 ? 1u : 0u) << d;
+    const SheetReferenceExclusion two(points, triangles, {0, 1, 0}, d);
+    EXPECT_FALSE(two.excluded(0, 1)) << d;
+  }
+  const SheetReferenceExclusion wide(points, triangles, {0, 0, 0}, 4.01);
+  EXPECT_TRUE(wide.excluded(0, 2));
 }

@@ -5,7 +5,9 @@
 // face that shares no vertex with it within h, so Omega_c/Omega = 1 exactly. Inflated (faces
 // 2a apart, a the grid spacing, a >> h) two triangles that share no vertex are at least ~0.8 a
 // apart (docs/order-parameters.md), so Omega_c/Omega = 0. Every node is held, so
-// the state is the meshed one.
+// the state is the meshed one. The mesh is also the reference, so the collapsed pillow's faces
+// are closer than 2h there: the reference exclusion (self_exclusion.distance, which keeps a
+// sheet's own neighbourhood out of contact) is switched off to measure the fraction's geometry.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -96,7 +98,7 @@ class ContactFractionScene : public ::testing::Test {
     return p.string();
   }
   double fraction_after_run(double half) {
-    const Result r = tendril("run " + write(scene("", ""), half) + " --out " + (dir_ / "out").string() + " --quiet");
+    const Result r = tendril("run " + write(scene(", self_exclusion: {distance: 0}", ""), half) + " --out " + (dir_ / "out").string() + " --quiet");
     EXPECT_EQ(r.status, 0) << r.out;
     const Table op = read_csv(dir_ / "out" / "order_parameters.csv");
     const Table q = read_csv(dir_ / "out" / "quantities.csv");
