@@ -9,6 +9,7 @@
 #include <contact_law/node_masses.hpp>
 
 #include "contact_area.hpp"
+#include "segment_remap.hpp"
 
 namespace tendril::hertz_coulomb {
 namespace {
@@ -44,6 +45,15 @@ HertzCoulomb::HertzCoulomb(const InteractionArgs& a) : bodies_(a.bodies), geomet
   step_rule_.max_penetration = p.real("admissibility.max_penetration");
   step_rule_.tunnelling = p.boolean("admissibility.tunnelling");
 
+  selection_ = pair_selection(p);
+  if (p.has("skin")) skin_ = p.real("skin");
+  if (p.has("self_exclusion.arclength")) exclusion_arclength_ = p.real("self_exclusion.arclength");
+  exclusion_rings_ = int(p.integer("self_exclusion.rings"));
+  if (p.has("self_exclusion.distance")) exclusion_distance_ = p.real("self_exclusion.distance");
+  build_search();
+}
+
+void HertzCoulomb::build_search() {
   CapsuleSet capsules;
   SheetSet sheets;
   double min_size = INFINITY, max_radius = 0, max_thickness = 0;
@@ -63,16 +73,82 @@ HertzCoulomb::HertzCoulomb(const InteractionArgs& a) : bodies_(a.bodies), geomet
     min_size = std::min(min_size, 0.5 * t.thickness);
     max_thickness = std::max(max_thickness, t.thickness);
   }
-  const PairSelection selection = pair_selection(p);
-  const double skin = p.has("skin") ? p.real("skin") : (std::isfinite(min_size) ? 0.5 * min_size : 0.0);
-  const double arclength = p.has("self_exclusion.arclength") ? p.real("self_exclusion.arclength") : 4 * max_radius;
-  search_ = std::make_unique<CandidateSearch>(std::move(capsules), std::move(sheets), selection, skin);
-  const int rings = int(p.integer("self_exclusion.rings"));
-  sheet_exclusion_distance_ = p.has("self_exclusion.distance") ? p.real("self_exclusion.distance") : 2 * max_thickness;
+  const double skin = skin_ >= 0 ? skin_ : (std::isfinite(min_size) ? 0.5 * min_size : 0.0);
+  const double arclength = exclusion_arclength_ >= 0 ? exclusion_arclength_ : 4 * max_radius;
+  search_ = std::make_unique<CandidateSearch>(std::move(capsules), std::move(sheets), selection_, skin);
+  const int rings = exclusion_rings_;
+  sheet_exclusion_distance_ = exclusion_distance_ >= 0 ? exclusion_distance_ : 2 * max_thickness;
   search_->set_exclusion([this, arclength](int i, int j) { return geometry_.arclength_between(i, j) < arclength; },
                          [this, rings](int i, int j) {
                            return geometry_.triangles_adjacent(i, j, rings) || sheet_reference_.excluded(i, j);
                          });
+  history_segments_ = int(geometry_.segments().size());
+}
+
+std::vector<std::array<int, 2>> HertzCoulomb::segment_nodes() const {
+  // A capsule's ends as nodes: a beam's contact vertex is its node (weight 1).
+  std::vector<std::array<int, 2>> out;
+  for (const auto& seg : geometry_.segments()) {
+    int n0 = 0, n1 = 0;
+    out.push_back({geometry_.vertex_terms(seg.v0, n0)[0].node, geometry_.vertex_terms(seg.v1, n1)[0].node});
+  }
+  return out;
+}
+
+void HertzCoulomb::on_layout_change(const LayoutChange& change, const StateView& s) {
+  const std::vector<std::array<int, 2>> old_nodes = segment_nodes();
+  const bool restored = history_segments_ != int(old_nodes.size());  // load_history gave the new layout's keys
+  for (auto& b : bodies_)
+    if (b.first_node == change.body_first_node) b.num_nodes = change.body_num_nodes;
+  geometry_ = ContactGeometry(bodies_);
+  const int restored_segments = history_segments_;
+  build_search();
+  candidates_.clear();
+  couplings_.clear();
+  ++version_;
+  masses_known_ = false;  // the inserted vertices' masses (restitution damping)
+  if (restored) {
+    if (restored_segments != history_segments_)
+      throw Error("hertz_coulomb: the restored contact histories belong to a mesh of " + std::to_string(restored_segments) +
+                  " capsules, the model has " + std::to_string(history_segments_));
+    return;
+  }
+  // Move every committed contact to the capsules its primitives became. A split capsule's
+  // contact goes to the piece nearest the partner at the committed state: the history is a
+  // relative position of the two material points (and their spring's anchor), which the next
+  // step carries over to that piece's closest points, as it does when a contact point slides
+  // within one capsule. Sheet triangles are never split (only a filament inserts nodes).
+  const std::vector<std::vector<int>> pieces = remap_segments(old_nodes, segment_nodes(), change.old_num_nodes);
+  geometry_.refresh(s);
+  const std::vector<Vec3> x = vertex_positions(s.x);
+  const auto& segs = geometry_.segments();
+  const auto& tris = geometry_.triangles();
+  std::map<Key, Committed> next;
+  for (const auto& [key, c] : committed_) {
+    const auto [type_index, a, b] = key;
+    const PairType type = PairType(type_index);
+    const std::vector<int> as = type == PairType::sheet_sheet ? std::vector<int>{a} : pieces[a];
+    const std::vector<int> bs = type == PairType::capsule_capsule ? pieces[b] : std::vector<int>{b};
+    int best_a = -1, best_b = -1;
+    double best = INFINITY;
+    for (int i : as)
+      for (int j : bs) {
+        Vec3 xv[max_pair_vertices];
+        int k = 0;
+        if (type == PairType::sheet_sheet) xv[k++] = x[tris[i].v0], xv[k++] = x[tris[i].v1], xv[k++] = x[tris[i].v2];
+        else xv[k++] = x[segs[i].v0], xv[k++] = x[segs[i].v1];
+        if (type == PairType::capsule_capsule) xv[k++] = x[segs[j].v0], xv[k++] = x[segs[j].v1];
+        else xv[k++] = x[tris[j].v0], xv[k++] = x[tris[j].v1], xv[k++] = x[tris[j].v2];
+        const double d = closest(type, xv).distance;
+        if (d < best) best = d, best_a = i, best_b = j;
+      }
+    // Not found (cannot happen for insertions in place, which keep the capsules' order and
+    // ends) or reordered (the search lists i < j): the anchor is dropped, the contact restarts
+    // stuck where it is.
+    if (best_a < 0 || (type != PairType::capsule_sheet && best_a >= best_b)) continue;
+    next[{type_index, best_a, best_b}] = c;
+  }
+  committed_ = std::move(next);
 }
 
 std::vector<Vec3> HertzCoulomb::vertex_positions(const double* x) const {
@@ -276,6 +352,7 @@ std::vector<double> HertzCoulomb::save_history() const {
     contact_law::append_history(c.history, h);  // the anchor, in the law's checkpoint form
     h.insert(h.end(), {c.x_rel.x(), c.x_rel.y(), c.x_rel.z()});
   }
+  h.push_back(double(history_segments_));  // the capsule count the keys refer to (a layout change follows)
   return h;
 }
 
@@ -283,6 +360,7 @@ void HertzCoulomb::load_history(const std::vector<double>& h) {
   committed_.clear();
   if (h.empty()) {
     dissipated_friction_ = dissipated_damping_ = 0;
+    history_segments_ = int(geometry_.segments().size());
     return;
   }
   dissipated_friction_ = h[0];
@@ -296,6 +374,8 @@ void HertzCoulomb::load_history(const std::vector<double>& h) {
     c.x_rel = Vec3(h[x], h[x + 1], h[x + 2]);
     committed_[{int(h[o]), int(h[o + 1]), int(h[o + 2])}] = c;
   }
+  const std::size_t end = 3 + n * per_contact;
+  history_segments_ = h.size() > end ? int(h[end]) : int(geometry_.segments().size());
 }
 
 std::vector<std::pair<std::string, double>> HertzCoulomb::quantities(const StateView& s) const {

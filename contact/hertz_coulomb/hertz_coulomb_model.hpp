@@ -44,6 +44,10 @@ class HertzCoulomb final : public ContactModel {
   void accept_step(const StateView& trial) override;
   std::vector<double> save_history() const override;
   void load_history(const std::vector<double>& h) override;
+  // A filament that inserts nodes as it grows (injection): the capsules are rebuilt and the
+  // contacts' friction histories move to the pieces of split capsules (segment_remap.hpp).
+  bool follows_layout_changes() const override { return true; }
+  void on_layout_change(const LayoutChange& change, const StateView& committed) override;
   std::vector<std::pair<std::string, double>> quantities(const StateView& state) const override;
   std::vector<ContactRecord> contacts(const StateView& state) const override;
 
@@ -68,6 +72,8 @@ class HertzCoulomb final : public ContactModel {
   // The pair results at a state, without touching the trial data (for records and quantities).
   std::vector<PairResult> results_at(const StateView& s) const;
   std::vector<Vec3> vertex_positions(const double* node_positions) const;
+  void build_search();  // the candidate search over the geometry's primitives
+  std::vector<std::array<int, 2>> segment_nodes() const;
   std::vector<Vec3> vertex_velocities(const StateView& s) const;
   void node_masses(const StateView& s);
   const PairLaw& law(PairType type, int body_a, int body_b);
@@ -79,6 +85,10 @@ class HertzCoulomb final : public ContactModel {
   // (built at the first step, from the reference positions).
   SheetReferenceExclusion sheet_reference_;
   double sheet_exclusion_distance_ = 0.0;
+  PairSelection selection_;
+  double skin_ = -1, exclusion_arclength_ = -1, exclusion_distance_ = -1;  // < 0: from the primitives' sizes
+  int exclusion_rings_ = 1;
+  int history_segments_ = 0;  // capsules of the layout committed_'s keys refer to
   std::vector<Elastic> material_;  // per body
   FrictionCoefficients mu_;
   Damping damping_;

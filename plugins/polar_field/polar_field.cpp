@@ -6,7 +6,7 @@
 
 namespace tendril::polar {
 
-PolarField::PolarField(const InteractionArgs& a) {
+PolarField::PolarField(const InteractionArgs& a) : bodies_(a.bodies) {
   k_ = a.params.real("k");
   p_ = a.params.real("p");
   scale_ = a.params.time_function("scale");
@@ -15,11 +15,27 @@ PolarField::PolarField(const InteractionArgs& a) {
     const auto& c = a.params.reals("center");
     for (int i = 0; i < 3; ++i) center_[i] = c[i];
   }
+  build_points();
+  if (points_.empty()) throw InputError(a.params.origin(), "polar_field covers no node: name bodies that have nodes");
+}
+
+void PolarField::on_layout_change(const LayoutChange& change, const StateView&) {
+  // A body inserted nodes (growth by injection): the new nodes feel the field too.
+  for (auto& b : bodies_)
+    if (b.first_node == change.body_first_node) b.num_nodes = change.body_num_nodes;
+  build_points();
+  ++version_;
+}
+
+void PolarField::build_points() {
+  groups_ = CouplingList{};
+  points_.clear();
+  group_points_.clear();
   // Body points of every covered node, by global node index.
   std::vector<std::vector<NodeWeight>> raw;
-  for (const auto& b : a.bodies)
+  for (const auto& b : bodies_)
     for (int n = 0; n < b.num_nodes; ++n) raw.push_back(b.element->node_point(b.first_node + n));
-  if (raw.empty()) throw InputError(a.params.origin(), "polar_field covers no node: name bodies that have nodes");
+  if (raw.empty()) return;
   auto add_group = [&](const std::vector<int>& which) {
     std::map<int, int> local;  // global node -> index in the group
     std::vector<int> nodes;

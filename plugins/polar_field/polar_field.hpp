@@ -11,6 +11,7 @@
 //   block, so this form is meant for bodies of up to a few hundred nodes).
 // A node stands at its body point (Element::node_point): the node itself on a beam, the
 // limit point of a subdivision shell's control node, shared with the limit-mask weights.
+#include <cstdint>
 #include <vector>
 
 #include <tendril/interaction.hpp>
@@ -23,6 +24,10 @@ class PolarField final : public ContactModel {
   const CouplingList& couplings() const override { return groups_; }
   std::vector<std::string> energy_parts() const override { return {"field"}; }
   void evaluate(const StateView& state, LocalSink& sink) override;
+  // Nodes inserted by a growing body (injection) are covered from the next step on.
+  bool follows_layout_changes() const override { return true; }
+  void on_layout_change(const LayoutChange& change, const StateView& committed) override;
+  std::uint64_t topology_version() const override { return version_; }
 
  private:
   // One field point: the nodes of its body point (as local indices of its group) and weights.
@@ -30,9 +35,12 @@ class PolarField final : public ContactModel {
     std::vector<int> local;
     std::vector<double> weight;
   };
+  void build_points();  // points and groups of the covered bodies' nodes
   void evaluate_group(const StateView& s, int group, const std::vector<int>& points, bool centroid,
                       double strength, LocalSink& sink) const;
 
+  std::vector<BodyRef> bodies_;
+  std::uint64_t version_ = 0;  // counts layout changes
   CouplingList groups_;
   std::vector<Point> points_;
   std::vector<std::vector<int>> group_points_;  // per group, the points it holds

@@ -182,3 +182,45 @@ TEST(PolarField, RingBucklesWhereThePullBalancesItsBending) {
 }
 
 }  // namespace
+
+namespace {
+
+// Growth by injection inserts nodes between steps (System::remesh): the field covers them from
+// then on, so its energy is k sum rho^p over every node of the grown mesh.
+TEST(PolarField, NodesInsertedByInjectionFeelTheField) {
+  const double k = 6.87, p = 2;
+  const std::string yaml = R"(
+bodies:
+  - name: ring
+    element: reissner_beam
+    material: {E: 1.0e9}
+    section: {r: 0.0005}
+    reference: straight
+    growth: {type: linear, value0: 1, slope: 1}
+    injection: {node: 0}
+    mesh: {generator: ring, radius: 0.0095, elements: 24}
+    boundary:
+      - {nodes: [0], fix: all}
+interactions:
+  - {type: polar_field, k: )" + tendril::format_double(k) + R"(, p: 2, center: [0, 0, 0]}
+integrator: {type: static, method: load, steps: 1}
+)";
+  tendril::Registry reg;
+  tendril::PluginLoader loader(reg);
+  auto sc = tendril::load_scene_text(yaml, "polar field injection", {}, loader);
+  tendril::Timers timers;
+  tendril::System system(sc->model, timers);
+  system.set_time(0.2);  // the two injection elements are 1 + 0.2 * 24 / 2 = 3.4 elements long
+  ASSERT_TRUE(system.remesh());
+  const int nodes = sc->model.num_nodes();
+  ASSERT_GT(nodes, 24);
+  system.evaluate(false);
+  double field = -1, expected = 0;
+  for (const auto& [name, value] : system.energy_parts())
+    if (name.size() > 6 && name.substr(name.size() - 6) == ".field") field = value;
+  const auto& x = sc->model.state().x;
+  for (int i = 0; i < nodes; ++i) expected += k * std::pow(std::hypot(x[3 * i], x[3 * i + 1], x[3 * i + 2]), p);
+  EXPECT_NEAR(field, expected, 1e-12 * expected);
+}
+
+}  // namespace

@@ -223,6 +223,17 @@ TEST(Injection, AxialEnergyOfAUniformlyStretchedSegmentIsContinuousAcrossAnInser
 
 std::string dynamic_ring();
 
+// Couples nothing and keeps nothing, but says it cannot follow inserted nodes.
+class FixedLayout final : public tendril::ContactModel {
+ public:
+  const tendril::CouplingList& couplings() const override { return groups_; }
+  std::vector<std::string> energy_parts() const override { return {}; }
+  void evaluate(const tendril::StateView&, tendril::LocalSink&) override {}
+
+ private:
+  tendril::CouplingList groups_;
+};
+
 TEST(Injection, RefusesWhatItCannotCarry) {
   tendril::Registry registry;
   tendril::PluginLoader loader(registry);
@@ -245,10 +256,14 @@ bodies:
     EXPECT_NE(std::string(e.what()).find("reference: straight"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("bad.yaml"), std::string::npos) << e.what();
   }
-  // An interaction that keeps per-node history it cannot carry across a layout change.
+  // An interaction that keeps per-node data it cannot carry across a layout change (every
+  // interaction of the tree follows insertions, so the test registers one that does not).
+  registry.add_interaction("fixed_layout", "an interaction that does not follow layout changes", tendril::Schema{},
+                           [](const tendril::InteractionArgs&) -> std::unique_ptr<tendril::ContactModel> {
+                             return std::make_unique<FixedLayout>();
+                           });
   try {
-    tendril::build_model_text(scene("    reference: straight\n",
-                                    "interactions:\n  - {type: hertz_coulomb, material: {E: [1.0e7], nu: [0.3]}}\n"),
+    tendril::build_model_text(scene("    reference: straight\n", "interactions:\n  - {type: fixed_layout}\n"),
                               "bad.yaml", loader);
     ADD_FAILURE() << "an interaction that cannot follow the insertions was accepted";
   } catch (const tendril::Error& e) {
