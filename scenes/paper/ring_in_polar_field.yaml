@@ -1,45 +1,60 @@
 # The paper's polar-field confinement (Supplementary Note 3): the sheet replaced by an attractive
 # central potential Phi = k rho^p on every filament node (plugins/polar_field); a naturally
 # straight ring grows as l = exp(lambda t) and folds, with self-contact (Hertz, Coulomb friction
-# mu_s = mu, mu_d = 0.9 mu). Quasi-static (static integrator, growth steps), rigid rotations held.
+# mu_s = mu, mu_d = 0.9 mu). Integrated by Newmark with small subcritical damping, as the paper
+# does: the circle stays an equilibrium past its buckling point (the path of a static solver
+# follows it, unstable, to any l), and the folds are snap-throughs that only dynamics passes.
 # The field strength is given by kappa = T R_f^2 / (E I) at l = 1, T = k N rho^(p-1) p / (2 pi) the hoop
 # compression the field's pull puts into a ring of N nodes and radius rho = R_f:
 #   k = kappa 2 pi E I / (p N R_f^(p+1)).
-#   tendril check scenes/paper/ring_in_polar_field.yaml --set kappa=3 --set p=4
+# The growing circle (rho = l R_f) has kappa l^(p+1); it buckles out of plane into the m = 2
+# saddle at T R^2 / EI = 4 (scenes/paper/README.md), i.e. at l = (4 / kappa)^(1/(p+1)).
+#   tendril run scenes/paper/ring_in_polar_field.yaml --set l_end=3 --out out/polar
 scene: {name: ring-in-polar-field, description: "the paper's ring filament growing in a polar force field"}
 
 parameters:
   sigma: 20            # R_f / r of the seed ring
-  kappa: 1             # field strength: hoop compression T R_f^2 / EI at l = 1
+  kappa: 3             # field strength: hoop compression T R_f^2 / EI at l = 1 (buckling: l = (4/kappa)^(1/(p+1)))
   p: 2                 # exponent of the potential k rho^p (>= 1)
   mu: 0                # static friction coefficient of self contact (mu_d = 0.9 mu)
-  l_end: 2             # final l
-  lambda: 1            # growth rate (1/s): l = exp(lambda t)
-  seed: 1              # realization: seed of the random initial deflection
-  resolution: 256      # elements of the filament (= nodes of the closed ring)
-  steps: 100           # growth steps from l = 1 to l_end
-  r: 0.0005            # m; the paper's materials: 2r = 1 mm, E_f = 1 GPa, nu = 1/3
+  l_end: 8             # final l
+  lambda: 10           # growth rate (1/s): l = exp(lambda t); 1e-3 of the ring's lowest frequency
+  seed: 1              # realization: sign and size of the small fading load that seeds the saddle
+  resolution: 64       # elements of the filament (= nodes of the closed ring)
+  zeta: 0.05           # damping ratio of the ring's m = 2 mode (small, subcritical)
+  per_length: 0        # 1: k grows as l, so the pull per unit length stays (compare with injection)
+  r: 0.0005            # m; the paper's materials: 2r = 1 mm, E_f = 1 GPa, rho_f = 1 g/cm^3, nu = 1/3
   E_f: 1.0e9           # Pa
+  rho_f: 1000          # kg/m^3
   nu: "1/3"
   R_f: "${sigma * r}"
   EI: "${E_f * _pi * r^4 / 4}"
   k: "${kappa * 2 * _pi * EI / (p * resolution * R_f^(p + 1))}"   # J/m^p per node
+  # Love's lowest (m = 2) bending frequency of the ring, 6/sqrt(5) sqrt(EI/(rho A R_f^4)).
+  omega2: "${6 / sqrt(5) * sqrt(E_f * r^2 / (4 * rho_f * R_f^4))}"
+  # A perturbed mesh is no imperfection for a straight reference (the first solve straightens
+  # it): a small load in the saddle's pattern, fading as exp(-2 lambda t), seeds the buckling;
+  # its size (and sign) is the realization.
+  seed_load: "${1.0e-5 * (1 + 0.37 * (seed - 1)) * (-1)^(seed - 1)}"
 
 bodies:
   - name: filament
     element: reissner_beam
-    material: {E: "${E_f}", nu: "${nu}"}
+    material: {E: "${E_f}", nu: "${nu}", rho: "${rho_f}"}
     section: {r: "${r}"}
     reference: straight
     growth: {type: exponential, rate: "${lambda}"}
-    mesh: {generator: ring, radius: "${R_f}", elements: "${resolution}", perturbation: "${0.02 * r}", seed: "${seed}"}
-    boundary:                          # the rotations the central field leaves free
-      - {nodes: [0], fix: [uy, uz]}
-      - {nodes: ["${rint(resolution / 2)}"], fix: [uy]}
-      - {nodes: ["${rint(resolution / 4)}"], fix: [uz]}
+    mesh: {generator: ring, radius: "${R_f}", elements: "${resolution}"}
+    boundary:                          # the saddle's mirror plane y = 0: nodes 0 and N/2 stay on it
+      - {nodes: [0, "${rint(resolution / 2)}"], fix: [uy, rx, ry, rz]}
+    loads:
+      - {nodes: [0, "${rint(resolution / 2)}"], force: [0, 0, "${seed_load}"], scale: {type: exponential, rate: "${-2 * lambda}"}}
+      - {nodes: ["${rint(resolution / 4)}", "${rint(3 * resolution / 4)}"], force: [0, 0, "${-seed_load}"],
+         scale: {type: exponential, rate: "${-2 * lambda}"}}
 
 interactions:
-  - {type: polar_field, bodies: [filament], k: "${k}", p: "${p}", center: [0, 0, 0]}
+  - {type: polar_field, bodies: [filament], k: "${k}", p: "${p}", center: [0, 0, 0],
+     scale: {type: exponential, rate: "${per_length * lambda}"}}
   - type: hertz_coulomb
     bodies: [filament]
     material: {E: ["${E_f}"], nu: ["${nu}"]}
@@ -47,16 +62,18 @@ interactions:
     friction: {mu_s: "${mu}", mu_d: "${0.9 * mu}"}
 
 integrator:
-  type: static
-  method: load
+  type: newmark
   t_end: "${ln(l_end) / lambda}"
-  steps: "${steps}"
-  max_steps: "${50 * steps}"
+  dt: 1.0e-5
+  damping: {ratio: "${zeta}", frequency: "${omega2}"}   # small subcritical viscous damping
+  max_steps: 2000000
 
 observers:
   - {type: energy}                     # bending, torsion, field, contact
   - {type: quantities}
-  - {type: vtk, every: 10}
+  # winding_number and strands give the folds (n = 1, 3, 5, ...); the costly chirality is off.
+  - {type: order_parameters, material: {E: "${E_f}", nu: "${nu}"}, compute: {chirality: false, phase: false}}
+  - {type: vtk, every: 200}
   - {type: summary}
 
 output: out/paper/ring_in_polar_field

@@ -40,6 +40,53 @@ def first_contact(tendril, tmp):
         check(abs(float(fit["tendril"]) / 2.127 - 1) < 0.02, "first_contact: r -> 0 limit " + fit["tendril"])
 
 
+def read_table(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def polar_field(tendril, tmp):
+    out = os.path.join(tmp, "polar_field")
+    p = subprocess.run([tendril, "repro", "polar_field", "--out", out], capture_output=True, text=True)
+    print(p.stdout + p.stderr)
+    check(p.returncode == 0, "polar_field: exit %d" % p.returncode)
+    check("polar_field: reproduced" in p.stdout, "polar_field: the verdict is printed")
+    rows = {r["what"]: r for r in read_table(os.path.join(out, "polar_field.csv"))}
+    # Supplementary Note 3: the folds wind n = 2k - 1 times (1, 3, ...), not 3^k.
+    for k in (1, 2):
+        r = rows.get("fold %d" % (k - 1))
+        check(r is not None and r["tendril"] == "n = %d" % (2 * k - 1), "polar_field: fold %d is n = %d: %s" % (k - 1, 2 * k - 1, r))
+    # Closed forms: the circle buckles out of plane at T R^2 / EI = 4, l = (4 / 3)^(1/3) for
+    # kappa = 3, p = 2 (dynamics passes it a little late); a bundle of 3 strands on one circle
+    # stores U_b R_f / EI = 9 pi / l.
+    b = rows.get("buckling of the circle")
+    if b:
+        l_cr = (4 / 3) ** (1 / 3)
+        check(l_cr <= float(b["tendril"]) <= 1.15 * l_cr, "polar_field: buckling at l = %s (closed form %.4f)" % (b["tendril"], l_cr))
+    f = rows.get("fold 1")
+    if f and f["U_b l/(n^2 pi)"]:
+        check(abs(float(f["U_b l/(n^2 pi)"]) - 1) < 0.03, "polar_field: the 3-fold bundle's bending " + f["U_b l/(n^2 pi)"])
+
+
+def injection_vs_uniform(tendril, tmp):
+    out = os.path.join(tmp, "injection_vs_uniform")
+    p = subprocess.run([tendril, "repro", "injection_vs_uniform", "--out", out], capture_output=True, text=True)
+    print(p.stdout + p.stderr)
+    check(p.returncode == 0, "injection_vs_uniform: exit %d" % p.returncode)
+    rows = read_table(os.path.join(out, "injection_vs_uniform.csv"))
+    check({r["growth"] for r in rows} == {"uniform", "injection"}, "injection_vs_uniform: both growth modes")
+    for r in rows:
+        # The first fold of the polar field winds 3 times (Supplementary Note 3, n = 2k - 1), by
+        # either growth; the bundle is the 3-fold circle, U_b R_f / EI = 9 pi / l.
+        check(r["n"] == "3" and r["strands"] == "3", "injection_vs_uniform: %s: n = %s, strands %s" % (r["growth"], r["n"], r["strands"]))
+        check(abs(float(r["U_b l/(n^2 pi)"]) - 1) < 0.03, "injection_vs_uniform: %s bundle %s" % (r["growth"], r["U_b l/(n^2 pi)"]))
+    u = [r for r in rows if r["growth"] == "uniform"]
+    i = [r for r in rows if r["growth"] == "injection"]
+    for a, b in zip(u, i):
+        check(abs(float(b["first contact l"]) / float(a["first contact l"]) - 1) < 0.05,
+              "injection_vs_uniform: first contact %s against %s" % (b["first contact l"], a["first contact l"]))
+
+
 def main(bindir):
     tendril = os.path.join(bindir, "tendril")
     tmp = tempfile.mkdtemp(prefix="tendril_repro_test_")
@@ -49,6 +96,8 @@ def main(bindir):
         p = subprocess.run([tendril, "repro", "no_such_case"], capture_output=True, text=True)
         check(p.returncode == 2 and "no case 'no_such_case'" in p.stderr, "an unknown case is bad input (2)")
         first_contact(tendril, tmp)
+        polar_field(tendril, tmp)
+        injection_vs_uniform(tendril, tmp)
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
     print("%d failure(s)" % len(failures))

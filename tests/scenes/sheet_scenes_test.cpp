@@ -185,14 +185,16 @@ TEST(SheetScenes, PaperSheetTemplateStartsAsAStraightRodClosedIntoARing) {
 
 // Before it buckles, the ring in the field is a circle of radius rho = l R_f (1 - T/EA), the hoop
 // compression T = k N p rho^(p-1) / (2 pi) shortening it: the field energy is N k rho^p and the
-// bending energy pi E I / rho.
+// bending energy pi E I / rho. (kappa = 1: T R^2 / EI = l^3 stays below the saddle's 4 up to
+// l = 1.587; no seed load, so the circle is exact; the template's dynamics at lambda = 10 moves
+// the radius by inertia and damping by less than 1e-5.)
 TEST(SheetScenes, PolarFieldTemplateHoldsTheRingAtItsGrownRadius) {
   tendril::Registry reg;
   tendril::PluginLoader loader(reg);
-  SceneRun r = run(loader, "paper/ring_in_polar_field.yaml", "polar", {"resolution=64", "steps=10", "l_end=1.2"});
+  SceneRun r = run(loader, "paper/ring_in_polar_field.yaml", "polar", {"kappa=1", "seed_load=0", "l_end=1.2"});
   ASSERT_EQ(r.stats.stop_reason, "t_end reached");
   const Table e = read_csv(r.out + "/energy.csv");
-  const double l = std::exp(e.back().at("time"));
+  const double l = std::exp(r.param("lambda") * e.back().at("time"));
   ASSERT_NEAR(l, 1.2, 1e-9);
   const double rr = r.param("r"), E = r.param("E_f"), EI = E * M_PI * std::pow(rr, 4) / 4, EA = E * M_PI * rr * rr;
   const double N = 64, k = r.param("k"), p = r.param("p");
