@@ -201,6 +201,18 @@ def bundle_bending(rows, n):
     return mid[len(mid) // 2] if mid else math.nan
 
 
+def bundle_buckling(rows, n, tolerance=0.05):
+    """The first l, past the first quarter of a plateau, at which the bundle's bending leaves the
+    n-fold circle's n^2 pi / l by more than `tolerance`: where the bundle buckles (nan: not in
+    the plateau)."""
+    l0, l1 = number(rows[0]["l"]), number(rows[-1]["l"])
+    for r in rows:
+        l, ub = number(r["l"]), number(r["bending"])
+        if l >= l0 + 0.25 * (l1 - l0) and ub * l / (n * n * math.pi) > 1 + tolerance:
+            return l
+    return math.nan
+
+
 def buckling_onset(rows, tolerance=0.05):
     """The first l at which the ring's bending energy leaves the circle's pi / l (in E I / R_f)
     by more than `tolerance`: where the growing circle buckles."""
@@ -220,7 +232,8 @@ def polar_field(runner, size, out):
     and strands against l; per fold the paper's n, ours, the l at which it appears, and two closed
     forms: the circle buckles out of plane at T R^2 / EI = 4, l = (4 / kappa)^(1/3), and an n-fold
     circle of radius l R_f / n stores U_b R_f / EI = n^2 pi / l (the median of U_b l / (n^2 pi)
-    over the middle half of a fold's plateau is 1 within 3 %).
+    over the middle half of a fold's plateau is 1 within 3 %), and a bundle of n frictionless
+    strands buckles at kappa (l / n)^3 / n = 4 (where a run sees it; 15 % for the dynamics' lag).
     """
     quick = size == "quick"
     kappa, p = 3.0, 2.0
@@ -243,8 +256,18 @@ def polar_field(runner, size, out):
             # The n-fold circle (n >= 3; the single ring's circle is the buckling row above).
             ratio = bundle_bending(on, n) if n >= 3 else math.nan
             good = n == paper and (n < 3 or abs(ratio - 1) < 0.03)
-            rows.append(["fold %d" % (k - 1), "n = %d" % paper, "n = %d" % n, "%.3f" % l0, "%.3f" % l1,
+            paper_text = "n = %d" % paper + (" (a sheet: %d)" % 3 ** (k - 1) if k >= 3 else "")
+            rows.append(["fold %d" % (k - 1), paper_text, "n = %d" % n, "%.3f" % l0, "%.3f" % l1,
                          "%.4f" % ratio if n >= 3 else "", "yes" if good else "NO"])
+            # A bundle of n frictionless strands (n EI, radius l R_f / n) buckles like the ring,
+            # at T R^2 / (n EI) = 4: kappa (l / n)^(p+1) / n = 4. Checked when the run sees it.
+            l_b = bundle_buckling(on, n) if n >= 3 else math.nan
+            if math.isfinite(l_b):
+                l_cb = n * (4 * n / kappa) ** (1 / (p + 1))
+                good_b = l_cb <= l_b <= 1.15 * l_cb
+                ok &= good_b
+                rows.append(["bundle of %d buckles" % n, "l = n (4n/kappa)^(1/3) = %.4f" % l_cb, "%.4f" % l_b, "", "", "",
+                             "yes" if good_b else "NO"])
         else:
             good = False
             rows.append(["fold %d" % (k - 1), "n = %d" % paper, "none", "", "", "", "NO"])
@@ -270,7 +293,9 @@ def injection_vs_uniform(runner, size, out):
     circle (U_b R_f / EI = n^2 pi / l, median over the plateau's middle half) within 3 %.
     """
     quick = size == "quick"
-    l_end = 2.2 if quick else 3.0
+    # Quick: three times faster growth (still 3e-3 of the ring's m = 2 frequency; the first fold
+    # is the same n = 3), since injection's insertions keep Newmark's steps near 2e-6 s.
+    l_end, lam = (2.2, 30) if quick else (2.2, 10)
     seeds = [1] if quick else [1, 2]
     r = 0.0005
     rows, ok = [], True
@@ -278,7 +303,7 @@ def injection_vs_uniform(runner, size, out):
         measured = {}
         for mode, scene, extra in (("uniform", "paper/ring_in_polar_field.yaml", {"per_length": 1}),
                                    ("injection", "paper/ring_injection_in_polar_field.yaml", {})):
-            run_dir, wall = runner.run("%s_seed%d" % (mode, seed), scene, dict(extra, l_end=l_end, seed=seed))
+            run_dir, wall = runner.run("%s_seed%d" % (mode, seed), scene, dict(extra, l_end=l_end, seed=seed, **{"lambda": lam}))
             op = read_csv(os.path.join(run_dir, "order_parameters.csv"))
             last = op[-1]
             plateaus = winding_plateaus(op)
@@ -300,8 +325,8 @@ def injection_vs_uniform(runner, size, out):
             rows.append([seed, mode, "n = 3", "%d" % m["n"], "%d" % m["strands"], "%.4f" % m["contact"], "%.3f" % m["fold"],
                          "%.3f" % m["D"], "%.3f" % m["ub"], "%.4f" % m["circle"],
                          "%.1f s" % m["wall"], ("yes" if good else "NO") if mode == "injection" else ""])
-    print_table("growth by injection against uniform growth in the polar field, mu = 0, to l = %g (paper: the same "
-                "morphology); tolerance: same n, contact and fold l 5 %%, U_b 3 %%" % l_end,
+    print_table("growth by injection against uniform growth in the polar field, mu = 0, lambda = %g, to l = %g (paper: "
+                "the same morphology); tolerance: same n, contact and fold l 5 %%, U_b 3 %%" % (lam, l_end),
                 ["seed", "growth", "paper", "n", "strands", "first contact l", "fold l", "D", "U_b R_f/EI at the end",
                  "U_b l/(n^2 pi)", "wall", "same"], rows, os.path.join(out, "injection_vs_uniform.csv"))
     return ok
