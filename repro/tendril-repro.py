@@ -293,9 +293,9 @@ def injection_vs_uniform(runner, size, out):
     circle (U_b R_f / EI = n^2 pi / l, median over the plateau's middle half) within 3 %.
     """
     quick = size == "quick"
-    # Quick: three times faster growth (still 3e-3 of the ring's m = 2 frequency; the first fold
-    # is the same n = 3), since injection's insertions keep Newmark's steps near 2e-6 s.
-    l_end, lam = (2.2, 30) if quick else (2.2, 10)
+    # The template's growth rate (faster growth did not take fewer CPU seconds: injection's
+    # insertions keep Newmark's steps near 2e-6 s).
+    l_end, lam = 2.2, 10
     seeds = [1] if quick else [1, 2]
     r = 0.0005
     rows, ok = [], True
