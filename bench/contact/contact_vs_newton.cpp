@@ -5,10 +5,12 @@
 //   search   begin_step: the candidate search (BVH refit or build, pair query)
 //   narrow   the hertz_coulomb contribution's evaluate with tangent (narrow phase, Hertz, blocks)
 //   assembly System::evaluate(true) of the whole model (includes narrow)
-//   factor   System::factorize of the tangent (the solver the model picks)
+//   factor   System::factorize of the effective tangent newmark factorizes, K + M / (beta dt^2)
+//            (beta = 1/4, --dt, default 1e-5 s: the step the ring-in-sheet template takes;
+//            --dt 0: the static tangent K), with the solver the model picks
 //   solve    System::solve
 // Times are process CPU time. ratio = (search + narrow) / (assembly + factor + solve). Writes a CSV (--out).
-//   bench_contact_vs_newton [--reps 5] [--level 5] [--elements 4096] [--out contact_vs_newton.csv]
+//   bench_contact_vs_newton [--reps 5] [--level 5] [--elements 4096] [--dt 1e-5] [--out contact_vs_newton.csv]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -28,6 +30,8 @@
 #include "tendril/sink.hpp"
 #include "tendril/system.hpp"
 #include "tendril/timers.hpp"
+
+#include "inertia.hpp"
 
 namespace {
 
@@ -81,11 +85,13 @@ struct NullSink : tendril::LocalSink {
 
 int main(int argc, char** argv) {
   int reps = 5, level = 5, elements = 4096;
+  double dt = 1e-5;
   std::string out = "contact_vs_newton.csv";
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--reps")) reps = std::atoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--level")) level = std::atoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--elements")) elements = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--dt")) dt = std::atof(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--out")) out = argv[i + 1];
   }
   const double R = 0.010, r = 0.0005, h = 0.0005;
@@ -96,7 +102,7 @@ int main(int argc, char** argv) {
 bodies:
   - name: filament
     element: reissner_beam
-    material: {E: 1.0e9, nu: 0.3333333333333333}
+    material: {E: 1.0e9, nu: 0.3333333333333333, rho: 1000}
     section: {r: 0.0005}
     mesh: {generator: explicit, nodes: )" + wound_ring(elements, a, 9) + R"(, cells: )" + cells(elements) + R"(}
     boundary:
@@ -104,7 +110,7 @@ bodies:
   - name: sheet
     element: loop_shell
     mesh: {generator: icosphere, radius: )" + tendril::format_double(R_mesh) + R"(, level: )" + std::to_string(level) + R"(}
-    material: {E: 1.0e5, nu: 0.3333333333333333}
+    material: {E: 1.0e5, nu: 0.3333333333333333, density: 1000}
     thickness: 0.0005
     boundary:
       - {near: [0, 0, )" + tendril::format_double(R_mesh) + R"(], fix: all}
@@ -126,6 +132,7 @@ integrator: {type: static, method: load, steps: 1}
   auto* contact = s->model.interactions()[0].model.get();
   std::vector<double> t_search, t_narrow, t_asm, t_fact, t_solve;
   std::vector<double> x(size_t(sys.num_equations()));
+  tendril::dynamics::Inertia inertia;
   int active = 0;
   for (int k = 0; k < reps + 1; ++k) {  // the first repetition builds trees and the pattern: not counted
     double t0 = now();
@@ -139,13 +146,19 @@ integrator: {type: static, method: load, steps: 1}
     sys.evaluate(true);
     const double assembly = now() - t0;
     t0 = now();
-    auto fr = sys.factorize(sys.tangent());
+    tendril::SparseMatrix S = sys.tangent();
+    if (dt > 0) {  // newmark's effective tangent (the inertia part of its linearization)
+      inertia.assemble(sys);
+      inertia.add_translational(S, 4 / (dt * dt));
+      inertia.add_rotational(S, s->model, 4 / (dt * dt));
+    }
+    auto fr = sys.factorize(S);
     if (!fr.ok && sys.solver().kind() == tendril::Factorization::Cholesky) {
       // As the integrators do when the tangent is not positive definite.
       std::printf("tangent not positive definite: LDL^T\n");
       sys.solver().set_kind(tendril::Factorization::LDLT);
       t0 = now();
-      fr = sys.factorize(sys.tangent());
+      fr = sys.factorize(S);
     }
     const double factor = now() - t0;
     const auto b = sys.residual();
@@ -175,7 +188,9 @@ integrator: {type: static, method: load, steps: 1}
         << "," << ratio << "\n";
   }
   tendril::write_file_atomic(out, csv.str());
-  std::printf("equations %d, solver %s\n", sys.num_equations(), tendril::LinearSolver::backend_description().c_str());
+  std::printf("equations %d, dt %g (0: static tangent), factorization %s, solver %s\n", sys.num_equations(), dt,
+              sys.solver().kind() == tendril::Factorization::Cholesky ? "Cholesky" : "LDL^T",
+              tendril::LinearSolver::backend_description().c_str());
   std::printf("median: search %.4g s, narrow %.4g s, assembly %.4g s, factorization %.4g s, solve %.4g s\n",
               median(t_search), median(t_narrow), median(t_asm), median(t_fact), median(t_solve));
   std::printf("median ratio (search + narrow) / (assembly + factorization + solve) = %.4g\n", median(ratios));
