@@ -70,6 +70,11 @@ Schema static_schema() {
                                    "direction of the last step) or determinant (sign of det K)")
       .one_of({"previous_increment", "determinant"})
       .defaults(std::string("previous_increment"));
+  s.real("arc_length.t_min", "", "the least t the path may reach: an accepted arc below it stops the run with an "
+                                 "error (default: the start t with load_rate: finite_difference, where a path "
+                                 "running back below its start undoes the growth that drives it; no bound with "
+                                 "load_rate: loads, whose loads may reverse along a snap-through)")
+      .optional();
   s.string("load_rate", "dR/dt for displacement and arc-length control: loads (d f_ext/dt of the "
                         "loads' time functions) or finite_difference (of the whole residual in t; "
                         "needed when growth or prescribed displacements drive the path)")
@@ -129,6 +134,7 @@ StaticSettings read_settings(const Params& p) {
   s.arc_initial = optional_real(p, "arc_length.initial");
   s.arc_spherical = p.string("arc_length.type") == "spherical";
   s.arc_load_scale = optional_real(p, "arc_length.load_scale");
+  s.arc_t_min = optional_real(p, "arc_length.t_min");
   s.predictor = p.string("arc_length.predictor") == "determinant" ? PredictorSign::Determinant
                                                                    : PredictorSign::PreviousIncrement;
 

@@ -42,6 +42,9 @@ struct StaticSettings {
   bool arc_spherical = true;
   std::optional<double> arc_load_scale;  // ψ, m per unit t
   PredictorSign predictor = PredictorSign::PreviousIncrement;
+  // The least t the arc-length path may reach (arc_length.t_min); unset: the start when the
+  // rate is a finite difference (growth or prescribed motion drive the path), else no bound.
+  std::optional<double> arc_t_min;
   // dR/dt from the loads' time functions (exact when only loads depend on t), or by a
   // finite difference in t of the whole residual (also growth, prescribed motion).
   bool rate_by_difference = false;

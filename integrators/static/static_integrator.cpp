@@ -168,7 +168,14 @@ void StaticIntegrator::run(Run& run) {
   auto u_reached = [&] {
     return s_.stop_displacement && remaining_u() <= 1e-12 * std::max(std::abs(*s_.stop_displacement), 1e-300);
   };
+  // An arc-length path driven by growth that runs back below its start has lost its branch
+  // (e.g. where self-contact switches on along the arc): it would trace shorter and shorter
+  // filaments until it failed somewhere meaningless, so it stops where it turns below t_min.
+  const std::optional<double> t_min =
+      s_.method != Method::ArcLength ? std::nullopt : s_.arc_t_min ? s_.arc_t_min
+                                     : s_.rate_by_difference ? std::optional<double>(t0) : std::nullopt;
   int accepted = 0;
+  double t_peak = t0;  // the largest t accepted so far, for the message
   auto progress = [&] {
     double p = double(accepted) / s_.max_steps;
     p = std::max(p, (model.state().t - t0) / span);
@@ -221,6 +228,17 @@ void StaticIntegrator::run(Run& run) {
       }
       continue;
     }
+    if (t_min && model.state().t < *t_min - t_eps) {
+      stats.stop_reason = "path turned back below t_min";
+      throw Error("static (arc_length): the path turned back below " +
+                  std::string(s_.arc_t_min ? "arc_length.t_min " : "its start t = ") + format_number(*t_min) +
+                  ": step " + std::to_string(accepted + 1) + " reached t = " + format_number(model.state().t) +
+                  " after the path had reached t = " + format_number(t_peak) +
+                  ". A growth-driven path that runs backwards past its start has left the equilibrium "
+                  "branch (seen where self-contact switches on along an arc); follow it with method: load "
+                  "or the newmark integrator, or set arc_length.t_min to allow it");
+    }
+    t_peak = std::max(t_peak, model.state().t);
     method->accepted(step);
     ++accepted;
     // Between steps: a body growing by injection inserts its elements; the next step works on

@@ -26,7 +26,12 @@ double P_equilibrium(double w, double t) {
   return EA * (Lam * Lam - a * a - u * u) * u / (Lam * Lam * Lam);
 }
 
-std::string scene(const std::string& load_rate) {
+// stop: the apex displacement at which the run ends. At w = 0.08 the path has come back to
+// t = -0.01, just below its start (t = 0 at w = 0.011); at w = 0.09, t = -0.3. Past the limit
+// point the bars' unstable branch is a genuine equilibrium path below the start, so the tests
+// that trace it allow it (arc_length.t_min); by default a growth-driven path stops there.
+std::string scene(const std::string& load_rate, const std::string& stop = "-0.08",
+                  const std::string& arc = "arc_length: {t_min: -1}, ") {
   return R"(
 bodies:
   - name: truss
@@ -40,8 +45,8 @@ bodies:
       - {nodes: [1], fix: [uz]}
     loads:
       - {nodes: [1], force: [0, )" + std::to_string(-P_c) + R"(, 0]}
-integrator: {type: static, method: arc_length, load_rate: )" + load_rate + R"(, steps: 40, t_end: 4,
-             tolerance: 1e-11, control: {node: 1, dof: uy}, stop: {displacement: -0.08}}
+integrator: {type: static, method: arc_length, load_rate: )" + load_rate + R"(, steps: 40, t_end: 4, )" + arc + R"(
+             tolerance: 1e-11, control: {node: 1, dof: uy}, stop: {displacement: )" + stop + R"(}}
 )";
 }
 
@@ -63,6 +68,29 @@ TEST(GrowthPath, ArcLengthPassesTheGrowthLimitPoint) {
   EXPECT_LT(path.back().second, peak->second);
   for (std::size_t i = 1; i < path.size(); ++i) EXPECT_GT(path[i].first, path[i - 1].first);
   EXPECT_NEAR(path.back().first, 0.08, 0.02);  // stopped by stop.displacement
+}
+
+TEST(GrowthPath, ArcLengthStopsWhereThePathTurnsBelowItsStart) {
+  // The default bound: the same path, asked to go on to w = 0.09 (t = -0.3), stops with an error
+  // at the first arc below t = 0, after it passed the limit point (t = 0.9 at w = 0.055); every
+  // accepted point is an equilibrium at t >= 0.
+  tendril::testing::SceneFixture f(scene("finite_difference", "-0.09", ""));
+  double t_peak = 0.0, t_last = 0.0;
+  auto run = f.make_run([&](const tendril::Model& m, const tendril::StepInfo& info) {
+    const double w = -(m.state().x[4] - m.reference_positions()[4]);
+    EXPECT_LE(std::abs(P_equilibrium(w, info.load_factor) - P_c), 1e-6 * P_c);
+    t_peak = std::max(t_peak, info.load_factor);
+    t_last = info.load_factor;
+  });
+  try {
+    f.scene->integrator->run(*run);
+    ADD_FAILURE() << "the path ran below its start without an error";
+  } catch (const tendril::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("turned back below its start t = 0"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("arc_length.t_min"), std::string::npos) << e.what();
+  }
+  EXPECT_GT(t_peak, 0.85);  // the limit point (t = 0.90) was passed before
+  EXPECT_GE(t_last, 0.0);
 }
 
 TEST(GrowthPath, LoadRateFromLoadsAloneIsRefused) {
