@@ -4,4 +4,10 @@ if(DEBIAN_PYTHON3)
   add_test(NAME Repro.QuickCasesReproduceThePaper
     COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_repro.py ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
   set_tests_properties(Repro.QuickCasesReproduceThePaper PROPERTIES TIMEOUT 900)
+  # The ring in the rigid sphere past first self-contact (Newmark runs): one test per case.
+  foreach(case bending_energy disorder_friction)
+    add_test(NAME Repro.${case}
+      COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_repro.py ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${case})
+    set_tests_properties(Repro.${case} PROPERTIES TIMEOUT 900)
+  endforeach()
 endif()

@@ -40,6 +40,58 @@ def first_contact(tendril, tmp):
         check(abs(float(fit["tendril"]) / 2.127 - 1) < 0.02, "first_contact: r -> 0 limit " + fit["tendril"])
 
 
+def run_case(tendril, tmp, case):
+    out = os.path.join(tmp, case)
+    p = subprocess.run([tendril, "repro", case, "--out", out], capture_output=True, text=True)
+    print(p.stdout + p.stderr)
+    check(p.returncode == 0, "%s: exit %d" % (case, p.returncode))
+    check("%s: reproduced" % case in p.stdout, "%s: the verdict is printed" % case)
+    path = os.path.join(out, case + ".csv")
+    if not os.path.isfile(path):
+        check(False, "%s: %s written" % (case, path))
+        return p, []
+    with open(path, newline="") as f:
+        return p, list(csv.DictReader(f))
+
+
+def bending_energy(tendril, tmp):
+    """Fig. 3a at sigma = 20: ours against eq. 1 and eq. 2 of `tendril reference`, each value
+    also computed here from the reference directly (not from the table it is checked against)."""
+    p, rows = run_case(tendril, tmp, "bending_energy")
+    ref = subprocess.run([tendril, "reference", "--sigma", "20", "--l", "1:3", "--points", "41"],
+                         capture_output=True, text=True)
+    check(ref.returncode == 0, "bending_energy: tendril reference runs")
+    table = {float(r["l"]): r for r in csv.DictReader(ref.stdout.splitlines())}
+    l_star = float(next(iter(table.values()))["l_star"])
+    kinds = set()
+    for r in rows:
+        l, ours = float(r["l"]), float(r["tendril"])
+        near = min(table, key=lambda x: abs(x - l))
+        eq = "eq1" if l < l_star else "eq2"
+        kinds.add(eq)
+        paper = float(table[near][eq])
+        # eq. 1 is the exact elastica before contact; eq. 2 the paper's approximation of the spiral.
+        tol = 0.03 if eq == "eq1" else 0.08
+        check(abs(ours / paper - 1) < tol, "bending_energy: l = %g: %g against %s %g" % (l, ours, eq, paper))
+        check(r["tendril"] in p.stdout, "bending_energy: the table printed is the table written")
+    check(kinds == {"eq1", "eq2"}, "bending_energy: both sides of l* are checked (%s)" % sorted(kinds))
+    check(os.path.getsize(os.path.join(tmp, "bending_energy", "bending_energy.png")) > 10000,
+          "bending_energy: the picture is written")
+
+
+def disorder_friction(tendril, tmp):
+    """Fig. 4a: D small (spiral) at mu = 0, large (classical) at mu = 1, the paper's sides of its
+    transition near mu = 0.5; levels from the paper's D ~ 0 (spiral) and D > 0 (classical)."""
+    p, rows = run_case(tendril, tmp, "disorder_friction")
+    by_mu = {float(r["mu"]): r for r in rows}
+    check(min(by_mu, default=1) < 0.5 < max(by_mu, default=0), "disorder_friction: mu on both sides of 0.5")
+    if by_mu:
+        lo, hi = by_mu[min(by_mu)], by_mu[max(by_mu)]
+        check(float(lo["mean D"]) < 0.2, "disorder_friction: spiral at low mu, D = " + lo["mean D"])
+        check(float(hi["mean D"]) - float(lo["mean D"]) > 0.2, "disorder_friction: classical at high mu, D = " + hi["mean D"])
+        check(all(r["reached l"] == "yes" for r in rows), "disorder_friction: every run reached its l")
+
+
 def main(bindir):
     tendril = os.path.join(bindir, "tendril")
     tmp = tempfile.mkdtemp(prefix="tendril_repro_test_")
@@ -48,7 +100,11 @@ def main(bindir):
         check(p.returncode == 0 and "first_contact" in p.stdout, "repro --list names the cases")
         p = subprocess.run([tendril, "repro", "no_such_case"], capture_output=True, text=True)
         check(p.returncode == 2 and "no case 'no_such_case'" in p.stderr, "an unknown case is bad input (2)")
-        first_contact(tendril, tmp)
+        # `test_repro.py BINDIR [CASE...]`: the named cases (tests/repro/CMakeLists.txt runs the
+        # slower ones as tests of their own, so they run in parallel).
+        cases = sys.argv[2:] or ["first_contact"]
+        for case in cases:
+            globals()[case](tendril, tmp)
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
     print("%d failure(s)" % len(failures))
