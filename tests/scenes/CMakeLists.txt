@@ -22,7 +22,8 @@ foreach(plugin tendril_hertz_coulomb tendril_newmark tendril_dynamics tendril_po
 endforeach()
 
 # `tendril check` accepts each of them (exit status 0).
-foreach(scene ring_in_sheet shrinking_sheet paper/ring_in_sheet paper/ring_in_polar_field)
+foreach(scene ring_in_sheet shrinking_sheet paper/ring_in_sheet paper/ring_in_polar_field
+              paper/ring_in_rigid_sphere_contact)
   string(REPLACE "/" "_" test_name "check_${scene}")
   add_test(NAME scenes.${test_name} COMMAND tendril check ${PROJECT_SOURCE_DIR}/scenes/${scene}.yaml)
 endforeach()
