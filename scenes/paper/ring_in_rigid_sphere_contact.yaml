@@ -7,7 +7,8 @@
 #   tendril run scenes/paper/ring_in_rigid_sphere_contact.yaml --set l_end=5 --set mu=0.8 --set seed=2
 # Why these integrator settings (scenes/paper/README.md has the measurements): generalized-alpha
 # with rho_infinity 0.5 and a kept factorization take a 64-element ring to l = 3 in seconds; the
-# default rho_infinity 0.9 with full Newton took 100 s for the same run.
+# default rho_infinity 0.9 with full Newton took 100 s for the same run. The error tolerance 3e-4
+# (default 1e-4) takes a quarter of the steps with friction (stick-slip events).
 scene: {name: ring-in-rigid-sphere-contact, description: "the paper's ring filament in a rigid sphere, past first self-contact"}
 
 parameters:
