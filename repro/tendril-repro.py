@@ -163,10 +163,9 @@ CASES = {"first_contact": first_contact}
 
 # ------------------------------------------------ the rigid sphere past first self-contact
 # Both cases run scenes/paper/ring_in_rigid_sphere_contact.yaml (Newmark, self-contact, wall and
-# self friction mu); the filament's radius r and R_f = R - r follow the template's numbers.
+# self friction mu, a naturally straight filament).
 
 CONTACT_SCENE = "paper/ring_in_rigid_sphere_contact.yaml"
-FILAMENT_R = 0.0005
 
 
 def interpolate(rows, x_key, y_key, x):
