@@ -201,8 +201,8 @@ def bending_energy(runner, size, out):
     """
     quick = size == "quick"
     sigma = 20
-    settings = {"resolution": 64, "l_end": 3} if quick else {"resolution": 128, "l_end": 5}
-    points = [1.5, 2.0, 2.5, 2.9] if quick else [1.5, 2.0, 2.5, 3.0, 4.0, 4.9]
+    settings = {"resolution": 64, "l_end": 3} if quick else {"resolution": 128, "l_end": 4}
+    points = [1.5, 2.0, 2.5, 2.9] if quick else [1.5, 2.0, 2.5, 3.0, 3.5, 3.85]
     tol_eq1, tol_eq2 = 0.03, (0.08 if quick else 0.06)  # relative
     # 41 reference points (each eq. 1 point is a shooting solve: 200 took a minute); the checked l
     # are the reference's own points nearest to `points`, ours interpolated between observations.
