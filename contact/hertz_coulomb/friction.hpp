@@ -6,6 +6,7 @@ namespace tendril::hertz_coulomb {
 
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
+using contact_law::carry_over;
 using contact_law::friction_exact;
 using contact_law::friction_lagged;
 using contact_law::FrictionCoefficients;

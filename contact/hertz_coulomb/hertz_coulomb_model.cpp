@@ -127,12 +127,64 @@ const PairLaw& HertzCoulomb::law(PairType type, int body_a, int body_b) {
                                     damping_, 1.0, mu_);
 }
 
+const SectionPoint* HertzCoulomb::sections_at(const Candidate& c, const StateView& s, Sections& out) const {
+  if (!c.rotations) return nullptr;
+  bool rotates[max_pair_vertices] = {};
+  Vec3 m[max_pair_vertices];
+  for (int k = 0; k < c.nv; ++k) {
+    const int node = c.rotation_node[k];
+    rotates[k] = node >= 0;
+    m[k] = node >= 0 ? contact_law::turned_normal(s.rot(node), q_begin_.data() + 4 * node, c.lag.friction.normal)
+                     : c.lag.friction.normal;
+  }
+  out = pair_sections(c.type, c.lag, c.radius_a, c.radius_b, rotates, m);
+  return out.data();
+}
+
+void HertzCoulomb::add_rotations(const Candidate& c, const PairResult& r, const StateView& s, std::vector<double>& f,
+                                 std::vector<double>* K) {
+  if (!r.rotations) return;
+  const VertexStencil& st = c.stencil;
+  const int nn = int(st.nodes.size());
+  std::vector<int> offset(nn + 1, 0);
+  for (int a = 0; a < nn; ++a) offset[a + 1] = offset[a] + s.dofs(st.nodes[a]);
+  const int m = offset[nn];
+  auto local = [&](int node) {
+    for (int a = 0; a < nn; ++a)
+      if (st.nodes[a] == node) return offset[a];
+    return -1;
+  };
+  for (int k = 0; k < c.nv; ++k) {
+    if (c.rotation_node[k] < 0) continue;
+    const int ok = local(c.rotation_node[k]) + 3;
+    for (int i = 0; i < 3; ++i) f[ok + i] -= r.moment[3 * k + i];  // the internal force is minus the moment
+    if (!K) continue;
+    for (int l = 0; l < c.nv; ++l) {
+      if (c.rotation_node[l] >= 0) {
+        const int ol = local(c.rotation_node[l]) + 3;
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j) (*K)[std::size_t(ok + i) * m + ol + j] += r.K_ee(3 * k + i, 3 * l + j);
+      }
+      for (int b = 0; b < nn; ++b) {
+        const double w = st.weight[l * nn + b];
+        if (w == 0.0) continue;
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j) {
+            (*K)[std::size_t(ok + i) * m + offset[b] + j] += w * r.K_ex(3 * k + i, 3 * l + j);
+            (*K)[std::size_t(offset[b] + i) * m + ok + j] += w * r.K_xe(3 * l + i, 3 * k + j);
+          }
+      }
+    }
+  }
+}
+
 void HertzCoulomb::begin_step(const StateView& s, const StepContext& ctx) {
   if (!masses_known_ && damping_.kind == Damping::Kind::restitution) node_masses(s);
   geometry_.refresh(s);
   if (!sheet_reference_.built() && search_->selection().sheet_sheet && s.X)
     sheet_reference_ = SheetReferenceExclusion(vertex_positions(s.X), search_->sheets().vertices, search_->sheets().body,
                                                sheet_exclusion_distance_);
+  if (s.q) q_begin_.assign(s.q, s.q + 4 * std::size_t(s.num_nodes));
   const std::vector<Vec3> x = vertex_positions(s.x);
   const std::vector<Vec3> vel = vertex_velocities(s);
   if (ctx.sweep_to) {
@@ -174,7 +226,19 @@ void HertzCoulomb::begin_step(const StateView& s, const StepContext& ctx) {
       }
       c.law = pl;
       c.lag = begin_pair_step(type, pl, xv, vel.empty() ? nullptr : vv);
-      const Vec3 xr = relative_position(c.lag, xv, c.nv);
+      // Beam vertices (one node with rotations) slip at their sections' surfaces.
+      c.rotation_node.fill(-1);
+      if (mu_.mu_s > 0 && s.q) {
+        c.radius_a = type == PairType::sheet_sheet ? 0.0 : segs[i].radius;
+        c.radius_b = type == PairType::capsule_capsule ? segs[j].radius : 0.0;
+        for (int k = 0; k < c.nv; ++k) {
+          int count = 0;
+          const NodeWeight* t = geometry_.vertex_terms(c.vertices[k], count);
+          if (count == 1 && t[0].weight == 1.0 && s.dofs(t[0].node) == 6) c.rotation_node[k] = t[0].node, c.rotations = true;
+        }
+      }
+      Sections sec;
+      const Vec3 xr = slip_position(c.lag, xv, c.nv, sections_at(c, s, sec));
       const auto it = committed_.find({int(type), i, j});
       c.history = it == committed_.end() ? new_contact(xr) : carry_over(it->second.history, it->second.x_rel, xr, c.lag.friction.normal);
       next.push_back(std::move(c));
@@ -223,13 +287,15 @@ void HertzCoulomb::evaluate(const StateView& s, LocalSink& sink) {
     Candidate& c = candidates_[g];
     Vec3 xv[max_pair_vertices], vv[max_pair_vertices];
     for (int k = 0; k < c.nv; ++k) xv[k] = x[c.vertices[k]], vv[k] = vel.empty() ? Vec3::Zero() : vel[c.vertices[k]];
-    c.result = evaluate_pair(c.type, c.law, c.lag, c.history, xv, vel.empty() ? nullptr : vv, tangent_);
+    Sections sec;
+    c.result = evaluate_pair(c.type, c.law, c.lag, c.history, xv, vel.empty() ? nullptr : vv, tangent_, sections_at(c, s, sec));
     if (!c.result.active && !c.result.friction_evaluated) continue;
     friction_evaluations_ += c.result.friction_evaluated;
     // Internal force g = dE/dq = -(vertex force); tangent K = dg/dq = stiffness.
     const Eigen::VectorXd grad = -c.result.force;
     const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> H = c.result.stiffness;
     ContactGeometry::spread(c.stencil, s, grad.data(), sink.request().tangent ? H.data() : nullptr, f, K);
+    add_rotations(c, c.result, s, f, sink.request().tangent ? &K : nullptr);
     sink.add_energy(0, c.result.energy);
     sink.add(g, sink.request().force ? f.data() : nullptr, sink.request().tangent ? K.data() : nullptr);
   }
@@ -243,7 +309,8 @@ std::vector<PairResult> HertzCoulomb::results_at(const StateView& s) const {
   for (const Candidate& c : candidates_) {
     Vec3 xv[max_pair_vertices], vv[max_pair_vertices];
     for (int k = 0; k < c.nv; ++k) xv[k] = x[c.vertices[k]], vv[k] = vel.empty() ? Vec3::Zero() : vel[c.vertices[k]];
-    out.push_back(evaluate_pair(c.type, c.law, c.lag, c.history, xv, vel.empty() ? nullptr : vv, tangent_));
+    Sections sec;
+    out.push_back(evaluate_pair(c.type, c.law, c.lag, c.history, xv, vel.empty() ? nullptr : vv, tangent_, sections_at(c, s, sec)));
   }
   return out;
 }
@@ -260,7 +327,8 @@ void HertzCoulomb::accept_step(const StateView& s) {
     if (!res[k].friction_evaluated && !res[k].active) continue;
     Vec3 xv[max_pair_vertices];
     for (int i = 0; i < c.nv; ++i) xv[i] = x[c.vertices[i]];
-    next[{int(c.type), c.a, c.b}] = {res[k].friction.next, relative_position(c.lag, xv, c.nv)};
+    Sections sec;
+    next[{int(c.type), c.a, c.b}] = {res[k].friction.next, slip_position(c.lag, xv, c.nv, sections_at(c, s, sec))};
     friction += res[k].friction.dissipated;
     damping_power += res[k].damping_power;
   }

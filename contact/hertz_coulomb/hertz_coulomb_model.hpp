@@ -61,10 +61,21 @@ class HertzCoulomb final : public ContactModel {
     VertexStencil stencil;
     PairLaw law;  // with this pair's effective mass
     PairLag lag;
+    // Vertices on beam nodes (rotations): their node, and the capsules' radii (0 for a sheet);
+    // friction then acts at the sections' surface points (contact_law/section_slip.hpp).
+    std::array<int, max_pair_vertices> rotation_node;  // -1: the vertex does not rotate
+    bool rotations = false;
+    double radius_a = 0, radius_b = 0;
     FrictionHistory history;  // at the step's beginning
     PairResult result;  // the last evaluation
   };
 
+  // The candidate's sections at a state (their lagged normals turned with the sections since the
+  // step began); null when it has no rotating vertex or friction is off.
+  const SectionPoint* sections_at(const Candidate& c, const StateView& s, Sections& out) const;
+  // The friction moments and their tangent blocks into the local force and tangent.
+  static void add_rotations(const Candidate& c, const PairResult& r, const StateView& s, std::vector<double>& f,
+                            std::vector<double>* K);
   // The pair results at a state, without touching the trial data (for records and quantities).
   std::vector<PairResult> results_at(const StateView& s) const;
   std::vector<Vec3> vertex_positions(const double* node_positions) const;
@@ -87,6 +98,7 @@ class HertzCoulomb final : public ContactModel {
   StepRule step_rule_;
   std::map<std::tuple<int, int, int>, PairLaw> laws_;  // (type, body a, body b)
   std::vector<double> vertex_mass_;
+  std::vector<double> q_begin_;  // the nodes' orientations at the step's beginning
   bool masses_known_ = false;
 
   std::vector<Candidate> candidates_;

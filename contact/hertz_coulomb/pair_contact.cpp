@@ -77,15 +77,22 @@ PairLag begin_pair_step(PairType type, const PairLaw& law, const Vec3* x, const 
   return lag;
 }
 
-FrictionHistory carry_over(const FrictionHistory& committed, const Vec3& x_rel_end, const Vec3& x_rel_begin,
-                           const Vec3& normal) {
-  const Vec3 u = x_rel_end - committed.anchor;
-  const Vec3 pu = u - normal * normal.dot(u);
-  FrictionHistory h = committed;
-  const double len = pu.norm();
-  // The stretch keeps its length; a stretch normal to the new plane (or none) is dropped.
-  h.anchor = len > 0 ? Vec3(x_rel_begin - (u.norm() / len) * pu) : x_rel_begin;
-  return h;
+Sections pair_sections(PairType type, const PairLag& lag, double radius_a, double radius_b, const bool* rotates,
+                       const Vec3* m) {
+  Sections out{};
+  const int n = pair_vertices(type), na = type == PairType::sheet_sheet ? 3 : 2;
+  for (int k = 0; k < n; ++k) {
+    const double rho = k < na ? -radius_a : radius_b;
+    out[k].rotates = rotates[k] && rho != 0;
+    out[k].arm = lag.weights[k] * rho;
+    out[k].m = m[k];
+  }
+  return out;
+}
+
+Vec3 slip_position(const PairLag& lag, const Vec3* x, int vertices, const SectionPoint* sections) {
+  const Vec3 y = relative_position(lag, x, vertices);
+  return sections ? Vec3(y + contact_law::section_offset(sections, vertices)) : y;
 }
 
 double distance_lower_bound(PairType type, const Vec3* x) {
@@ -100,7 +107,7 @@ double distance_lower_bound(PairType type, const Vec3* x) {
 bool may_touch(PairType type, const Vec3* x, double offset) { return distance_lower_bound(type, x) < offset; }
 
 PairResult evaluate_pair(PairType type, const PairLaw& law, const PairLag& lag, const FrictionHistory& history,
-                         const Vec3* x, const Vec3* v, FrictionTangent tangent) {
+                         const Vec3* x, const Vec3* v, FrictionTangent tangent, const SectionPoint* sections) {
   const int n = pair_vertices(type), dofs = 3 * n;
   PairResult r;
   r.force = Eigen::VectorXd::Zero(dofs);
@@ -135,20 +142,30 @@ PairResult evaluate_pair(PairType type, const PairLaw& law, const PairLag& lag, 
 
   if (lag.touching && law.mu.mu_s > 0 && lag.friction.normal_force > 0) {
     r.friction_evaluated = true;
-    const Vec3 xr = relative_position(lag, x, n);
+    const Vec3 y = relative_position(lag, x, n);
+    const Vec3 xs = slip_position(lag, x, n, sections);
     if (tangent == FrictionTangent::lagged) {
-      r.friction = friction_lagged(law.mu, lag.friction, history, xr);
+      r.friction = friction_lagged(law.mu, lag.friction, history, xs);
     } else {
       const double k = law.k, offset = law.offset;
-      r.friction = friction_exact(law.mu, lag.friction.stiffness, history, xr, [k, offset](double d) {
+      r.friction = friction_exact(law.mu, lag.friction.stiffness, history, xs, y, [k, offset](double d) {
         const HertzResponse h = hertz(k, offset - d);
         return NormalOfDistance{h.force, -h.stiffness};
       });
     }
+    const Mat3 T = r.friction.tangent + r.friction.tangent_normal;  // dx_slip/dx_k = dy/dx_k = w_k
     for (int k = 0; k < n; ++k) {
       r.force.segment<3>(3 * k) += lag.weights[k] * r.friction.force;
-      for (int l = 0; l < n; ++l)
-        r.stiffness.block<3, 3>(3 * k, 3 * l) -= lag.weights[k] * lag.weights[l] * r.friction.tangent;
+      for (int l = 0; l < n; ++l) r.stiffness.block<3, 3>(3 * k, 3 * l) -= lag.weights[k] * lag.weights[l] * T;
+    }
+    if (sections) {
+      const contact_law::SectionTerms t =
+          contact_law::section_terms(lag.weights.data(), sections, n, r.friction, tangent == FrictionTangent::lagged);
+      r.rotations = true;
+      r.moment = t.moment;
+      r.K_xe = t.K_xe;
+      r.K_ex = t.K_ex;
+      r.K_ee = t.K_ee;
     }
   }
   return r;

@@ -11,6 +11,9 @@
 // (their weights are lagged with the normal, the normal force and k_t), so sliding within a
 // step stretches the stick spring; between steps the spring's stretch carries over to the new
 // closest points (carry_over), so stick survives the contact point moving along a segment.
+// On beams (vertices with rotations) the material points are those of the sections' surfaces
+// that touch, x_k + rho_k dR_k n0 (contact_law/section_slip.hpp): a rolling filament does not
+// slip, and the friction force exerts its moment on the sections' rotations.
 #include <array>
 
 #include <Eigen/Core>
@@ -19,6 +22,8 @@
 #include "friction.hpp"
 #include "hertz.hpp"
 #include "kelvin_voigt.hpp"
+
+#include <contact_law/section_slip.hpp>
 
 namespace tendril::hertz_coulomb {
 
@@ -48,11 +53,20 @@ struct PairLag {
 // v: vertex velocities (may be null: no damping contribution).
 PairLag begin_pair_step(PairType type, const PairLaw& law, const Vec3* x, const Vec3* v);
 
-// The spring's committed stretch moved onto the new step's material points and normal, with
-// its length kept (Luding 2008): anchor' = x_new - |u| P_new u / |P_new u|.
-FrictionHistory carry_over(const FrictionHistory& committed, const Vec3& x_rel_end, const Vec3& x_rel_begin,
-                           const Vec3& normal);
+// carry_over (contact_law/friction.hpp) moves the spring's committed stretch onto the new
+// step's slip point and normal, with its length kept.
+using contact_law::SectionPoint;
+using Sections = std::array<SectionPoint, max_pair_vertices>;
+
+// The centre lines' (middle surfaces') relative position at the lagged weights, sum_k w_k x_k.
 Vec3 relative_position(const PairLag& lag, const Vec3* x, int vertices);
+// The vertices' sections: rotates[k] for a vertex with rotations (a beam node), m[k] its lagged
+// normal turned with the section; arm_k = w_k rho_k with rho = -radius_a on a (a capsule's
+// radius; 0 for a sheet) and +radius_b on b.
+Sections pair_sections(PairType type, const PairLag& lag, double radius_a, double radius_b, const bool* rotates,
+                       const Vec3* m);
+// The slip point: relative_position plus the sections' surface offsets (sections may be null).
+Vec3 slip_position(const PairLag& lag, const Vec3* x, int vertices, const SectionPoint* sections);
 
 struct PairResult {
   bool active = false;
@@ -67,6 +81,11 @@ struct PairResult {
   Eigen::MatrixXd damping;    // -d force / d v
   FrictionResult friction;    // trial history, slip, dissipated energy of this update
   bool friction_evaluated = false;
+  // With sections: the friction moments on the vertices' rotations (3 n) and the tangent's
+  // blocks that involve them (contact_law/section_slip.hpp; empty without sections).
+  bool rotations = false;
+  Eigen::VectorXd moment;
+  Eigen::MatrixXd K_xe, K_ex, K_ee;
 };
 
 // Friction's tangent. lagged (the default): n, F_n, k_t fixed at the step's beginning, a
@@ -76,8 +95,11 @@ struct PairResult {
 enum class FrictionTangent { lagged, exact };
 
 // history: the friction history of this contact at the step's beginning (after carry_over).
+// sections: the vertices' sections (pair_sections; null: friction at the centre lines'/middle
+// surfaces' points, the history anchored there).
 PairResult evaluate_pair(PairType type, const PairLaw& law, const PairLag& lag, const FrictionHistory& history,
-                         const Vec3* x, const Vec3* v, FrictionTangent tangent = FrictionTangent::lagged);
+                         const Vec3* x, const Vec3* v, FrictionTangent tangent = FrictionTangent::lagged,
+                         const SectionPoint* sections = nullptr);
 
 // A cheap lower bound: false when the boxes of the two primitives' vertices are farther apart
 // than the contact offset, so the pair cannot touch and the exact distance is not needed.

@@ -131,13 +131,25 @@ bool RigidCavity::wall_distance(double t, const Vec3& x, contact_law::SurfaceDis
   return plane_ ? distance(wall_plane_, x, d) : distance(sphere_, R_ * scale_->value(t), x, d);
 }
 
+bool RigidCavity::section(const StateView& s, int g, contact_law::SectionPoint& p) const {
+  if (!s.q || mu_.mu_s == 0 || groups_.group_size(g) != 1 || weights_[g][0] != 1.0) return false;
+  const int node = groups_.group(g)[0];
+  if (s.dofs(node) != 6 || laws_[g].radius == 0 || q_begin_.size() < 4 * std::size_t(g + 1)) return false;
+  p.rotates = true;
+  p.arm = -laws_[g].radius;  // the section's surface faces the wall, against its normal
+  p.m = contact_law::turned_normal(s.rot(node), q_begin_.data() + 4 * g, lag_[g].friction.normal);
+  return true;
+}
+
 PointResult RigidCavity::result_at(const StateView& s, int g) const {
   const Vec3 x = point(s, g);
   contact_law::SurfaceDistance d;
   if (!wall_distance(s.t, x, d)) return {};
   Vec3 v;
   const bool moving = velocity(s, g, v);
-  return contact_law::evaluate_point(laws_[g], lag_[g], history_[g], x, d, moving ? &v : nullptr);
+  contact_law::SectionPoint sec;
+  const bool rotates = section(s, g, sec);
+  return contact_law::evaluate_point(laws_[g], lag_[g], history_[g], x, d, moving ? &v : nullptr, rotates ? &sec : nullptr);
 }
 
 void RigidCavity::begin_step(const StateView& s, const StepContext&) {
@@ -150,14 +162,24 @@ void RigidCavity::begin_step(const StateView& s, const StepContext&) {
     }
   }
   masses_known_ = true;
+  if (s.q) {
+    q_begin_.assign(4 * std::size_t(groups_.size()), 0.0);
+    for (int g = 0; g < groups_.size(); ++g) {
+      const double* q = s.rot(groups_.group(g)[0]);
+      std::copy(q, q + 4, q_begin_.begin() + 4 * g);
+    }
+  }
   for (int g = 0; g < groups_.size(); ++g) {
     const Vec3 x = point(s, g);
     contact_law::SurfaceDistance d;
     Vec3 v;
     const bool moving = velocity(s, g, v);
     lag_[g] = wall_distance(s.t, x, d) ? contact_law::begin_point_step(laws_[g], d, moving ? &v : nullptr) : PointLag{};
+    // A new contact starts stuck at its slip point (a beam section's surface point).
+    contact_law::SectionPoint sec;
+    const Vec3 slip = section(s, g, sec) ? Vec3(x + sec.arm * sec.m) : x;
     const auto it = committed_.find(g);
-    history_[g] = it == committed_.end() ? contact_law::new_contact(x) : it->second;
+    history_[g] = it == committed_.end() ? contact_law::new_contact(slip) : it->second;
   }
 }
 
@@ -185,6 +207,17 @@ void RigidCavity::evaluate(const StateView& s, LocalSink& sink) {
         for (int i = 0; i < 3; ++i)
           for (int j = 0; j < 3; ++j) K[std::size_t(offset[k] + i) * m + offset[l] + j] = w[k] * w[l] * r.stiffness(i, j);
     }
+    // A beam node's friction moment on its rotation (internal force: minus it), and its blocks.
+    if (r.rotates) {
+      for (int i = 0; i < 3; ++i) {
+        f[3 + i] = -r.moment[i];
+        for (int j = 0; j < 3; ++j) {
+          K[std::size_t(i) * m + 3 + j] += r.K_xe(i, j);
+          K[std::size_t(3 + i) * m + j] += r.K_ex(i, j);
+          K[std::size_t(3 + i) * m + 3 + j] += r.K_ee(i, j);
+        }
+      }
+    }
     sink.add_energy(0, r.energy);
     sink.add(g, sink.request().force ? f.data() : nullptr, sink.request().tangent ? K.data() : nullptr);
   }
@@ -197,8 +230,19 @@ void RigidCavity::accept_step(const StateView& s) {
   for (int g = 0; g < groups_.size(); ++g) {
     const PointResult r = result_at(s, g);
     if (!r.active && !r.friction_evaluated) continue;
-    // A point that touched down in this step starts stuck where it touched.
-    next[g] = r.friction_evaluated ? r.friction.next : contact_law::new_contact(point(s, g));
+    // A point that touched down in this step starts stuck where it touched. A beam section's
+    // stretch moves from its surface point at the step's end onto the next step's contact point
+    // (x - r m with the wall normal m there): rolling is no slip.
+    const Vec3 x = point(s, g);
+    contact_law::SectionPoint sec;
+    contact_law::SurfaceDistance d;
+    if (section(s, g, sec) && wall_distance(s.t, x, d)) {
+      const Vec3 begin = x + sec.arm * d.normal;
+      next[g] = r.friction_evaluated ? contact_law::carry_over(r.friction.next, r.slip_point, begin, d.normal)
+                                     : contact_law::new_contact(begin);
+    } else {
+      next[g] = r.friction_evaluated ? r.friction.next : contact_law::new_contact(x);
+    }
     friction += r.friction.dissipated;
     damping_power += r.damping_power;
   }

@@ -61,6 +61,9 @@ class RigidCavity final : public ContactModel {
   bool velocity(const StateView& s, int g, Vec3& v) const;
   bool wall_distance(double t, const Vec3& x, contact_law::SurfaceDistance& d) const;
   PointResult result_at(const StateView& s, int g) const;
+  // A beam node's point (one node with rotations) slips at its section's surface point facing
+  // the wall, x - r dR m0 (contact_law/section_slip.hpp); false for other points.
+  bool section(const StateView& s, int g, contact_law::SectionPoint& p) const;
 
   std::vector<BodyRef> bodies_;
   CouplingList groups_;          // one group per covered node: the nodes of its point (fixed topology)
@@ -83,6 +86,7 @@ class RigidCavity final : public ContactModel {
   double k_ = 0;
 
   std::vector<PointLag> lag_;                 // per group, at the step's beginning
+  std::vector<double> q_begin_;               // per group with rotations: its node's orientation then
   std::vector<FrictionHistory> history_;      // per group, at the step's beginning
   std::map<int, FrictionHistory> committed_;  // anchors of the points in contact
   double dissipated_friction_ = 0, dissipated_damping_ = 0;  // committed totals

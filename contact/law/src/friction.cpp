@@ -67,25 +67,44 @@ FrictionResult friction_lagged(const FrictionCoefficients& mu, const FrictionLag
 }
 
 FrictionResult friction_exact(const FrictionCoefficients& mu, double stiffness, const FrictionHistory& old,
-                              const Vec3& x, const std::function<NormalOfDistance(double)>& normal_force) {
-  const double d = x.norm();
-  const Vec3 n = x / d;
+                              const Vec3& x, const Vec3& y, const std::function<NormalOfDistance(double)>& normal_force) {
+  const double d = y.norm();
+  const Vec3 n = y / d;
   const Mat3 P = Mat3::Identity() - n * n.transpose();
   const NormalOfDistance fn = normal_force(d);
   const Mapped m = return_map(mu, fn.force, stiffness, P, old, x);
-  // u = P(x) w with w = x - anchor: du/dx = P - ((n.w) P + n w^T P) / d  (dn/dx = P/d).
+  // u = P(y) w with w = x - anchor: du/dx = P, du/dy = -((n.w) P + n w^T P) / d  (dn/dy = P/d).
   const Vec3 w = x - old.anchor;
-  const Mat3 du_dx = P - (n.dot(w) * P + n * (w.transpose() * P)) / d;
+  const Mat3 du_dy = -(n.dot(w) * P + n * (w.transpose() * P)) / d;
   FrictionResult r;
   r.force = m.force;
-  r.tangent = m.d_u * du_dx;
-  // In slip the magnitude mu_d F_n(|x|) also moves: d(-mu_d F_n dir)/dx adds -mu_d dir dF_n/dx.
-  if (m.slipping) r.tangent -= mu.mu_d * fn.d_distance * m.direction * n.transpose();
+  r.tangent = m.d_u * P;
+  r.tangent_normal = m.d_u * du_dy;
+  // In slip the magnitude mu_d F_n(|y|) also moves: d(-mu_d F_n dir)/dy adds -mu_d dir dF_n/dy.
+  if (m.slipping) r.tangent_normal -= mu.mu_d * fn.d_distance * m.direction * n.transpose();
   r.next = m.next;
   r.slipping = m.slipping;
   r.slip = m.slip;
   r.dissipated = m.dissipated;
   return r;
+}
+
+FrictionResult friction_exact(const FrictionCoefficients& mu, double stiffness, const FrictionHistory& old,
+                              const Vec3& x, const std::function<NormalOfDistance(double)>& normal_force) {
+  FrictionResult r = friction_exact(mu, stiffness, old, x, x, normal_force);
+  r.tangent += r.tangent_normal;
+  r.tangent_normal.setZero();
+  return r;
+}
+
+FrictionHistory carry_over(const FrictionHistory& committed, const Vec3& x_end, const Vec3& x_begin, const Vec3& normal) {
+  const Vec3 u = x_end - committed.anchor;
+  const Vec3 pu = u - normal * normal.dot(u);
+  FrictionHistory h = committed;
+  const double len = pu.norm();
+  // The stretch keeps its length; a stretch normal to the new plane (or none) is dropped.
+  h.anchor = len > 0 ? Vec3(x_begin - (u.norm() / len) * pu) : x_begin;
+  return h;
 }
 
 }  // namespace tendril::contact_law

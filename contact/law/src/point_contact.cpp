@@ -28,7 +28,7 @@ PointLag begin_point_step(const PointLaw& law, const SurfaceDistance& d, const V
 }
 
 PointResult evaluate_point(const PointLaw& law, const PointLag& lag, const FrictionHistory& history, const Vec3& x,
-                           const SurfaceDistance& d, const Vec3* v) {
+                           const SurfaceDistance& d, const Vec3* v, const SectionPoint* section) {
   PointResult r;
   r.friction.next = history;
   r.delta = law.radius - d.distance;
@@ -45,9 +45,20 @@ PointResult evaluate_point(const PointLaw& law, const PointLag& lag, const Frict
   }
   if (lag.touching && law.mu.mu_s > 0 && lag.friction.normal_force > 0) {
     r.friction_evaluated = true;
-    r.friction = friction_lagged(law.mu, lag.friction, history, x);
+    const bool rotates = section && section->rotates;
+    r.slip_point = rotates ? Vec3(x + section->arm * section->m) : x;
+    r.friction = friction_lagged(law.mu, lag.friction, history, r.slip_point);
     r.force += r.friction.force;
     r.stiffness -= r.friction.tangent;
+    if (rotates) {
+      const double c = 1;
+      const SectionTerms t = section_terms(&c, section, 1, r.friction, true);
+      r.rotates = true;
+      r.moment = t.moment;
+      r.K_xe = t.K_xe;
+      r.K_ex = t.K_ex;
+      r.K_ee = t.K_ee;
+    }
   }
   return r;
 }

@@ -56,6 +56,7 @@ struct FrictionLag {
 struct FrictionResult {
   Vec3 force = Vec3::Zero();     // on body a
   Mat3 tangent = Mat3::Zero();   // d force / d x
+  Mat3 tangent_normal = Mat3::Zero();  // d force / d y where the normal follows y (friction_exact with y); else 0
   FrictionHistory next;          // trial history (commit if the step is accepted)
   bool slipping = false;
   double slip = 0;               // anchor travel in this update
@@ -72,5 +73,17 @@ struct NormalOfDistance {
 };
 FrictionResult friction_exact(const FrictionCoefficients& mu, double stiffness, const FrictionHistory& old,
                               const Vec3& x, const std::function<NormalOfDistance(double)>& normal_force);
+// The same where the slip point x and the point that sets the normal differ: the relative
+// position y of the two centre lines gives n = y/|y| and F_n(|y|), while x (their surface
+// points, section_slip.hpp) slips. tangent is d force/dx, tangent_normal d force/dy.
+FrictionResult friction_exact(const FrictionCoefficients& mu, double stiffness, const FrictionHistory& old,
+                              const Vec3& x, const Vec3& y, const std::function<NormalOfDistance(double)>& normal_force);
+
+// A stuck contact whose contact point moves between steps (the closest points slide along the
+// segments, a section rolls): the committed stretch u = x_end - anchor, x_end the slip point
+// at the step's end, moves onto the next step's slip point x_begin and its tangent plane with
+// its length kept (Luding 2008): anchor' = x_begin - |u| P u / |P u|, P = I - n n^T. The motion
+// of the contact point itself is no slip.
+FrictionHistory carry_over(const FrictionHistory& committed, const Vec3& x_end, const Vec3& x_begin, const Vec3& normal);
 
 }  // namespace tendril::contact_law

@@ -18,6 +18,7 @@
 #include "contact_law/friction.hpp"
 #include "contact_law/hertz.hpp"
 #include "contact_law/kelvin_voigt.hpp"
+#include "contact_law/section_slip.hpp"
 
 namespace tendril::contact_law {
 
@@ -59,10 +60,18 @@ struct PointResult {
   Mat3 stiffness = Mat3::Zero();  // -d force / d x
   FrictionResult friction;    // trial history, slip, dissipated energy of this update
   bool friction_evaluated = false;
+  // With a rotating section (a beam node): friction acts at its surface point x + arm m
+  // (section_slip.hpp, arm = -r, m the lagged normal turned with the section), with the moment
+  // on the node's rotation and the blocks of its tangent (all zero without).
+  bool rotates = false;
+  Vec3 slip_point = Vec3::Zero();
+  Vec3 moment = Vec3::Zero();
+  Mat3 K_xe = Mat3::Zero(), K_ex = Mat3::Zero(), K_ee = Mat3::Zero();
 };
 
-// history: the contact's friction history at the step's beginning.
+// history: the contact's friction history at the step's beginning (anchored at the slip point:
+// x, or x + arm m for a rotating section). section may be null (no rotation).
 PointResult evaluate_point(const PointLaw& law, const PointLag& lag, const FrictionHistory& history, const Vec3& x,
-                           const SurfaceDistance& d, const Vec3* v);
+                           const SurfaceDistance& d, const Vec3* v, const SectionPoint* section = nullptr);
 
 }  // namespace tendril::contact_law
