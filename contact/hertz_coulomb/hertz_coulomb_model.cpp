@@ -328,7 +328,11 @@ void HertzCoulomb::accept_step(const StateView& s) {
     Vec3 xv[max_pair_vertices];
     for (int i = 0; i < c.nv; ++i) xv[i] = x[c.vertices[i]];
     Sections sec;
-    next[{int(c.type), c.a, c.b}] = {res[k].friction.next, slip_position(c.lag, xv, c.nv, sections_at(c, s, sec))};
+    const Vec3 xs = slip_position(c.lag, xv, c.nv, sections_at(c, s, sec));
+    // The stretch in the plane the force acted in (the lagged one, or the current one of the exact form).
+    const Vec3 y = relative_position(c.lag, xv, c.nv);
+    const Vec3 n = tangent_ == FrictionTangent::exact && y.norm() > 0 ? Vec3(y.normalized()) : c.lag.friction.normal;
+    next[{int(c.type), c.a, c.b}] = {res[k].friction_evaluated ? contact_law::in_plane(res[k].friction.next, xs, n) : res[k].friction.next, xs};
     friction += res[k].friction.dissipated;
     damping_power += res[k].damping_power;
   }

@@ -238,8 +238,10 @@ void RigidCavity::accept_step(const StateView& s) {
     contact_law::SurfaceDistance d;
     if (section(s, g, sec) && wall_distance(s.t, x, d)) {
       const Vec3 begin = x + sec.arm * d.normal;
-      next[g] = r.friction_evaluated ? contact_law::carry_over(r.friction.next, r.slip_point, begin, d.normal)
-                                     : contact_law::new_contact(begin);
+      next[g] = r.friction_evaluated
+                    ? contact_law::carry_over(contact_law::in_plane(r.friction.next, r.slip_point, lag_[g].friction.normal),
+                                              r.slip_point, begin, d.normal)
+                    : contact_law::new_contact(begin);
     } else {
       next[g] = r.friction_evaluated ? r.friction.next : contact_law::new_contact(x);
     }

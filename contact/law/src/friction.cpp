@@ -107,4 +107,11 @@ FrictionHistory carry_over(const FrictionHistory& committed, const Vec3& x_end, 
   return h;
 }
 
+FrictionHistory in_plane(const FrictionHistory& h, const Vec3& x, const Vec3& normal) {
+  const Vec3 u = x - h.anchor;
+  FrictionHistory out = h;
+  out.anchor = x - (u - normal * normal.dot(u));
+  return out;
+}
+
 }  // namespace tendril::contact_law

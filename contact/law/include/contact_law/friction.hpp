@@ -86,4 +86,10 @@ FrictionResult friction_exact(const FrictionCoefficients& mu, double stiffness, 
 // of the contact point itself is no slip.
 FrictionHistory carry_over(const FrictionHistory& committed, const Vec3& x_end, const Vec3& x_begin, const Vec3& normal);
 
+// The stretch as the friction force saw it: the anchor moved along the step's normal so that
+// x - anchor lies in its tangent plane (anchor' = x - P (x - anchor)). Committed this way, a
+// stretch carries over without the motion normal to the plane in it (a rolling section's surface
+// point leaves the plane by r theta^2 / 2 per step, which is no tangential stretch).
+FrictionHistory in_plane(const FrictionHistory& h, const Vec3& x, const Vec3& normal);
+
 }  // namespace tendril::contact_law
