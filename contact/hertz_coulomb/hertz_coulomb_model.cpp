@@ -338,7 +338,8 @@ void HertzCoulomb::accept_step(const StateView& s) {
   }
   committed_ = std::move(next);
   dissipated_friction_ += friction;
-  dissipated_damping_ += damping_power * s.dt;
+  dissipated_damping_ += 0.5 * (damping_power_ + damping_power) * s.dt;
+  damping_power_ = damping_power;
 }
 
 std::vector<double> HertzCoulomb::save_history() const {
@@ -348,13 +349,14 @@ std::vector<double> HertzCoulomb::save_history() const {
     contact_law::append_history(c.history, h);  // the anchor, in the law's checkpoint form
     h.insert(h.end(), {c.x_rel.x(), c.x_rel.y(), c.x_rel.z()});
   }
+  h.push_back(damping_power_);
   return h;
 }
 
 void HertzCoulomb::load_history(const std::vector<double>& h) {
   committed_.clear();
   if (h.empty()) {
-    dissipated_friction_ = dissipated_damping_ = 0;
+    dissipated_friction_ = dissipated_damping_ = damping_power_ = 0;
     return;
   }
   dissipated_friction_ = h[0];
@@ -368,6 +370,8 @@ void HertzCoulomb::load_history(const std::vector<double>& h) {
     c.x_rel = Vec3(h[x], h[x + 1], h[x + 2]);
     committed_[{int(h[o]), int(h[o + 1]), int(h[o + 2])}] = c;
   }
+  const std::size_t end = 3 + n * per_contact;
+  damping_power_ = h.size() > end ? h[end] : 0.0;  // absent in checkpoints written before it
 }
 
 std::vector<std::pair<std::string, double>> HertzCoulomb::quantities(const StateView& s) const {

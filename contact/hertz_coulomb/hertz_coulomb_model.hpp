@@ -106,6 +106,9 @@ class HertzCoulomb final : public ContactModel {
   std::uint64_t version_ = 0;
   std::map<Key, Committed> committed_;
   double dissipated_friction_ = 0, dissipated_damping_ = 0;  // committed totals
+  // The dashpot's power at the last accepted state: the damping work of a step is the trapezoid
+  // (P_begin + P_end) dt / 2, second order like the integrators' own work sums.
+  double damping_power_ = 0;
   std::uint64_t friction_evaluations_ = 0;
 };
 

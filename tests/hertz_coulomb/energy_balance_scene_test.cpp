@@ -1,0 +1,111 @@
+// The energy balance with friction and damping in contact between rings: a ring b (R = 50 mm,
+// r = 5 mm, 32 elements) standing upright on the tube of a fixed ring a (R_a = 200 mm, 128
+// elements), pressed onto it by its weight, launched rolling along a's tube at v = 0.5 m/s
+// with the matching spin v / (R + r) of its outer surface. hertz_coulomb with friction
+// (mu_s = 0.5) and Kelvin–Voigt damping (restitution 0.5) under constant average acceleration
+// (rho_infinity = 1: no numerical dissipation) at fixed steps. Checked, with E0 the starting
+// kinetic energy and W_ext the work of the weight:
+//   kinetic + internal + W_friction + W_damping - W_ext = E0
+// within the integrator's error. CAA's energy identity is exact for the trapezoidal work of
+// each force over a step; the counters are the return mapping's mu_d F_n x slip and the
+// dashpot's power by the trapezoid, which differ from it by O(h) at each stick–slip transition
+// (the friction force jumps within the step) and O(h^2) elsewhere: the defect must fall at
+// least linearly with the step (halving h takes it below 0.6 of what it was) and stay below
+// 2e-3 E0 at h = 1.25e-4 s (measured 1.07e-3 E0 there and 3.6e-4 E0 at h/2). Rolling is no
+// slip, so the friction counter takes only those transitions' share, which vanishes with h
+// (measured 1.06e-3 and 3.8e-4 E0); counting the centre lines' relative motion as slip, as the
+// contact did before the sections' surface points, left a defect of 3.7e-3 E0 at h/2 that did
+// not fall with h (4.1e-3 at h). No pair overlaps by more than the admissible 0.5 r.
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include <tendril/format.hpp>
+#include <tendril_test/recording_run.hpp>
+
+namespace {
+
+using tendril::format_double;
+
+constexpr double rho = 1000, r = 0.005, R = 0.05, g = 9.81, v = 0.5;
+constexpr int N = 32;
+
+std::string scene(double dt) {
+  const double L = 2 * N * R * std::sin(M_PI / N), m = rho * M_PI * r * r * L;
+  const double cz = R + 2 * r - 1e-5, omega = -v / (R + r);
+  return R"(
+bodies:
+  - name: a
+    element: reissner_beam
+    material: {E: 1.0e8, nu: 0.3, rho: 1000}
+    section: {r: 0.005}
+    mesh: {generator: ring, radius: 0.2, elements: 128, center: [-0.2, 0, 0]}
+    boundary:
+      - {all: true, fix: [ux, uy, uz, rx, ry, rz]}
+  - name: b
+    element: reissner_beam
+    material: {E: 1.0e8, nu: 0.3, rho: 1000}
+    section: {r: 0.005}
+    mesh: {generator: ring, radius: 0.05, elements: 32, center: [0, 0, )" + format_double(cz) + R"(], normal: [1, 0, 0]}
+    loads:
+      - {all: true, force: [0, 0, )" + format_double(-m * g / N) + R"(]}
+interactions:
+  - {type: hertz_coulomb, pairs: [filament-filament], friction: {mu_s: 0.5}, damping: {restitution: 0.5}}
+integrator: {type: newmark, dt: )" + format_double(dt) + R"(, adaptive: false, rho_infinity: 1, t_end: 0.05,
+             initial: {velocity: [0, )" + format_double(v) + ", 0], angular_velocity: [" + format_double(omega) +
+         R"(, 0, 0], center: [0, 0, )" + format_double(cz) + R"(], body: b}}
+)";
+}
+
+struct Balance {
+  double E0 = NAN, worst = 0, friction = 0, damping = 0, min_gap = INFINITY;
+  int contact_steps = 0;
+};
+
+double scalar(const tendril::StepInfo& info, const char* name) {
+  for (const auto& [n, v] : info.scalars)
+    if (n == name) return v;
+  return NAN;
+}
+
+Balance run(double dt) {
+  tendril::Registry registry;
+  tendril::PluginLoader loader{registry};
+  auto s = tendril::load_scene_text(scene(dt), "rolling_rings.yaml", tendril::SceneOptions{}, loader);
+  const auto& contact = *s->model.interactions()[0].model;
+  Balance b;
+  tendril::testing::RecordingRun rec(s->model, [&](const tendril::Model& m, const tendril::StepInfo& info) {
+    const auto records = contact.contacts(m.view());
+    b.contact_steps += !records.empty();
+    for (const auto& c : records) b.min_gap = std::min(b.min_gap, c.gap);
+    for (const auto& [name, value] : contact.quantities(m.view())) {
+      if (name == "dissipated_friction") b.friction = value;
+      if (name == "dissipated_damping") b.damping = value;
+    }
+    const double total = scalar(info, "balance") + b.friction + b.damping;  // balance: T + U + W_damp - W_ext
+    if (info.step == 0) b.E0 = total;
+    b.worst = std::max(b.worst, std::abs(total - b.E0));
+  });
+  s->integrator->run(rec);
+  EXPECT_NEAR(s->model.state().t, 0.05, 1e-9);
+  return b;
+}
+
+TEST(EnergyBalance, ARingRollingOnARingUnderItsWeightClosesTheBalanceWithFrictionAndDamping) {
+  const Balance coarse = run(1.25e-4), fine = run(6.25e-5);
+  const double m = rho * M_PI * r * r * 2 * N * R * std::sin(M_PI / N);
+  const double E0 = 0.5 * m * v * v + 0.5 * m * R * R * std::pow(v / (R + r), 2);  // hoop: I = m R^2
+  EXPECT_NEAR(fine.E0, E0, 1e-2 * E0);  // the 32-chord polygon's inertia against the hoop's
+  EXPECT_GT(fine.contact_steps, 100);
+  EXPECT_GT(fine.damping, 1e-3 * E0);  // the contact did work through both dissipations
+  EXPECT_GT(fine.friction, 0.0);
+  EXPECT_LT(coarse.worst, 2e-3 * coarse.E0);
+  EXPECT_LT(fine.worst, 0.6 * coarse.worst);
+  EXPECT_LT(fine.friction, 1e-3 * fine.E0);
+  EXPECT_LT(fine.friction, 0.6 * coarse.friction);
+  EXPECT_GE(std::min(coarse.min_gap, fine.min_gap), -0.5 * r);
+}
+
+}  // namespace
