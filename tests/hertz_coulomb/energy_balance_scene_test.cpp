@@ -16,6 +16,15 @@
 // (measured 1.06e-3 and 3.8e-4 E0); counting the centre lines' relative motion as slip, as the
 // contact did before the sections' surface points, left a defect of 3.7e-3 E0 at h/2 that did
 // not fall with h (4.1e-3 at h). No pair overlaps by more than the admissible 0.5 r.
+//
+// Self contact after buckling: an overcurved ring (natural curvature 3/R, R = 50 mm, r = 2 mm,
+// 48 elements, reference: straight), whose flat circle is unstable, given a fading m = 2 kick;
+// it buckles out of its plane and folds onto itself (first contact near t = 0.237 s), slowed by
+// mass-proportional damping (a0 = 3000/s: the integrator's work_damping) so the strands meet
+// gently, and comes to rest stuck in self contact. The same balance, now with the Rayleigh work,
+// at h = 2e-4 and 1e-4 s: the defect stays below 1e-3 E0 at h and falls at least linearly
+// (measured 2.8e-4 and 1.5e-5 E0), with friction and dashpot work both done (1.7e-4 and
+// 3.0e-4 E0 at h).
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -60,8 +69,8 @@ integrator: {type: newmark, dt: )" + format_double(dt) + R"(, adaptive: false, r
 }
 
 struct Balance {
-  double E0 = NAN, worst = 0, friction = 0, damping = 0, min_gap = INFINITY;
-  int contact_steps = 0;
+  double E0 = NAN, worst = 0, friction = 0, damping = 0, min_gap = INFINITY, kinetic = NAN;
+  int contact_steps = 0, final_contacts = 0;
 };
 
 double scalar(const tendril::StepInfo& info, const char* name) {
@@ -70,15 +79,17 @@ double scalar(const tendril::StepInfo& info, const char* name) {
   return NAN;
 }
 
-Balance run(double dt) {
+Balance run(const std::string& yaml, double t_end) {
   tendril::Registry registry;
   tendril::PluginLoader loader{registry};
-  auto s = tendril::load_scene_text(scene(dt), "rolling_rings.yaml", tendril::SceneOptions{}, loader);
+  auto s = tendril::load_scene_text(yaml, "balance.yaml", tendril::SceneOptions{}, loader);
   const auto& contact = *s->model.interactions()[0].model;
   Balance b;
   tendril::testing::RecordingRun rec(s->model, [&](const tendril::Model& m, const tendril::StepInfo& info) {
     const auto records = contact.contacts(m.view());
     b.contact_steps += !records.empty();
+    b.final_contacts = int(records.size());
+    b.kinetic = scalar(info, "kinetic");
     for (const auto& c : records) b.min_gap = std::min(b.min_gap, c.gap);
     for (const auto& [name, value] : contact.quantities(m.view())) {
       if (name == "dissipated_friction") b.friction = value;
@@ -89,12 +100,12 @@ Balance run(double dt) {
     b.worst = std::max(b.worst, std::abs(total - b.E0));
   });
   s->integrator->run(rec);
-  EXPECT_NEAR(s->model.state().t, 0.05, 1e-9);
+  EXPECT_NEAR(s->model.state().t, t_end, 1e-9);
   return b;
 }
 
 TEST(EnergyBalance, ARingRollingOnARingUnderItsWeightClosesTheBalanceWithFrictionAndDamping) {
-  const Balance coarse = run(1.25e-4), fine = run(6.25e-5);
+  const Balance coarse = run(scene(1.25e-4), 0.05), fine = run(scene(6.25e-5), 0.05);
   const double m = rho * M_PI * r * r * 2 * N * R * std::sin(M_PI / N);
   const double E0 = 0.5 * m * v * v + 0.5 * m * R * R * std::pow(v / (R + r), 2);  // hoop: I = m R^2
   EXPECT_NEAR(fine.E0, E0, 1e-2 * E0);  // the 32-chord polygon's inertia against the hoop's
@@ -106,6 +117,43 @@ TEST(EnergyBalance, ARingRollingOnARingUnderItsWeightClosesTheBalanceWithFrictio
   EXPECT_LT(fine.friction, 1e-3 * fine.E0);
   EXPECT_LT(fine.friction, 0.6 * coarse.friction);
   EXPECT_GE(std::min(coarse.min_gap, fine.min_gap), -0.5 * r);
+}
+
+std::string folding_ring(double dt) {
+  return R"(
+bodies:
+  - name: ring
+    element: reissner_beam
+    material: {E: 1.0e8, nu: 0.3, rho: 1000}
+    section: {r: 0.002}
+    reference: straight
+    natural_curvature: 60
+    mesh: {generator: ring, radius: 0.05, elements: 48}
+    loads:
+      - {nodes: [12, 36], force: [0, 0, 1.0e-3], scale: {type: exponential, amplitude: 1, rate: -200}}
+      - {nodes: [0, 24], force: [0, 0, -1.0e-3], scale: {type: exponential, amplitude: 1, rate: -200}}
+interactions:
+  - {type: hertz_coulomb, pairs: [filament-filament], friction: {mu_s: 0.3}, damping: {restitution: 0.5}}
+integrator: {type: newmark, dt: )" + format_double(dt) + R"(, adaptive: false, rho_infinity: 1, t_end: 0.26, damping: {mass: 3000}}
+)";
+}
+
+TEST(EnergyBalance, AnOvercurvedRingFoldedIntoSelfContactClosesTheBalanceWithFrictionAndDamping) {
+  const Balance coarse = run(folding_ring(2e-4), 0.26), fine = run(folding_ring(1e-4), 0.26);
+  // E0: the bending energy of the flat ring, EI/2 (3/R - 1/R)^2 2 pi R = 4 pi EI / R (the
+  // 48-chord polygon: within 1 %).
+  const double EI = 1.0e8 * M_PI * std::pow(0.002, 4) / 4, E0 = 4 * M_PI * EI / 0.05;
+  EXPECT_NEAR(coarse.E0, E0, 1e-2 * E0);
+  for (const Balance* b : {&coarse, &fine}) {
+    EXPECT_GT(b->contact_steps, 100);
+    EXPECT_GE(b->final_contacts, 4);         // at rest in self contact
+    EXPECT_LT(b->kinetic, 1e-6 * b->E0);
+    EXPECT_GT(b->friction, 0.0);
+    EXPECT_GT(b->damping, 0.0);
+    EXPECT_GE(b->min_gap, -0.5 * 0.002);
+  }
+  EXPECT_LT(coarse.worst, 1e-3 * coarse.E0);
+  EXPECT_LT(fine.worst, 0.6 * coarse.worst);
 }
 
 }  // namespace
