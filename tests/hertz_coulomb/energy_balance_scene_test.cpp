@@ -14,8 +14,8 @@
 // 2e-3 E0 at h = 1.25e-4 s (measured 1.07e-3 E0 there and 3.6e-4 E0 at h/2). Rolling is no
 // slip, so the friction counter takes only those transitions' share, which vanishes with h
 // (measured 1.06e-3 and 3.8e-4 E0); counting the centre lines' relative motion as slip, as the
-// contact did before the sections' surface points, left a defect of 3.7e-3 E0 at h/2 that did
-// not fall with h (4.1e-3 at h). No pair overlaps by more than the admissible 0.5 r.
+// contact did before the sections' surface points, left a defect that hardly fell with h:
+// 4.1e-3 E0 at 2.5e-4 s and 3.7e-3 E0 at 1.25e-4 s (1.4e-3 and 1.07e-3 now). No pair overlaps by more than the admissible 0.5 r.
 //
 // Self contact after buckling: an overcurved ring (natural curvature 3/R, R = 50 mm, r = 2 mm,
 // 48 elements, reference: straight), whose flat circle is unstable, given a fading m = 2 kick;
