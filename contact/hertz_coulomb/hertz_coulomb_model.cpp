@@ -221,7 +221,10 @@ void HertzCoulomb::evaluate(const StateView& s, LocalSink& sink) {
     friction_evaluations_ += c.result.friction_evaluated;
     // Internal force g = dE/dq = -(vertex force); tangent K = dg/dq = stiffness.
     const Eigen::VectorXd grad = -c.result.force;
-    const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> H = c.result.stiffness;
+    // Implicit dynamics moves the velocities with the positions (dv/dx = gamma/(beta h)): the
+    // dashpot's -df/dv belongs in the tangent, or Newton converges only linearly at large steps.
+    const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> H =
+        c.result.stiffness + s.velocity_per_displacement * c.result.damping;
     ContactGeometry::spread(c.stencil, s, grad.data(), sink.request().tangent ? H.data() : nullptr, f, K);
     sink.add_energy(0, c.result.energy);
     sink.add(g, sink.request().force ? f.data() : nullptr, sink.request().tangent ? K.data() : nullptr);

@@ -207,6 +207,7 @@ StateView Model::view() const {
   v.a = state_.a.empty() ? nullptr : state_.a.data();
   v.t = state_.t;
   v.dt = state_.dt;
+  v.velocity_per_displacement = state_.velocity_per_displacement;
   return v;
 }
 

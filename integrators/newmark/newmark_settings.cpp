@@ -46,6 +46,11 @@ Schema newmark_schema() {
                                  "length_scale (translations) or error_tolerance rad (rotations)")
       .defaults(1e-4)
       .positive();
+  s.string("rotation_error", "how rotations enter the local error norm: gyration (as the displacement "
+                             "sqrt(dTheta^T J dTheta / m) at the node's radius of gyration, over length_scale; "
+                             "rad where the node has no free translational mass) or radians")
+      .one_of({"gyration", "radians"})
+      .defaults(std::string("gyration"));
   s.integer("desired_iterations", "Newton iterations per step above which adaptive steps stop growing")
       .defaults(std::int64_t(4))
       .at_least(1);
@@ -53,7 +58,11 @@ Schema newmark_schema() {
                          "LDL^T for the rest of the run) or reject (reject the step and retry with a smaller dt)")
       .one_of({"ldlt", "reject"})
       .defaults(std::string("ldlt"));
+  s.boolean("line_search", "halve a Newton correction that raised the residual (up to 4 times) before "
+                           "iterating on: contacts flipping between iterates otherwise make Newton cycle").defaults(true);
   s.boolean("log_newton", "log the residual of every Newton iteration (to study convergence)").defaults(false);
+  s.boolean("log_error", "log every step's error estimate split by body into translations and rotations, with "
+                         "the largest DOF (to see what limits the step)").defaults(false);
   return s;
 }
 
@@ -92,8 +101,12 @@ NewmarkSettings read_settings(const Params& p) {
   s.adaptive = p.boolean("adaptive");
   s.error_tolerance = p.real("error_tolerance");
   s.desired_iterations = int(p.integer("desired_iterations"));
+  s.rotation_error = p.string("rotation_error") == "radians" ? NewmarkSettings::RotationError::Radians
+                                                             : NewmarkSettings::RotationError::Gyration;
   s.indefinite_ldlt = p.string("indefinite") == "ldlt";
   s.log_newton = p.boolean("log_newton");
+  s.line_search = p.boolean("line_search");
+  s.log_error = p.boolean("log_error");
   if (!s.common.dt) throw InputError(p.origin(), "newmark needs dt (the initial or fixed time step)");
   if (s.tolerance == 0.0 && s.increment_tolerance == 0.0)
     throw InputError(p.where("tolerance"), "tolerance and increment_tolerance are both 0: Newton could never converge");

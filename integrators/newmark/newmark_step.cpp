@@ -59,6 +59,7 @@ void NewmarkStep::begin(const State& s0, double h) {
   for (std::size_t i = 0; i < rn.size(); ++i) node_inertia[rn[i].node] = int(i);
   rot_.clear();
   node_rot_.assign(m.num_nodes(), -1);
+  const std::vector<double> lumped = inertia_.lumped_translational(m.num_equations());
   if (s_.generalized_alpha() && ahat_.size() != s0.a.size()) {
     // A fresh start: ah0 = a0 (Arnold & Bruls 2007), rotations in the material frame.
     ahat_ = s0.a;
@@ -84,6 +85,15 @@ void NewmarkStep::begin(const State& s0, double h) {
     r.Ah0 = s_.generalized_alpha() ? vec(ahat_.data() + r.dof0) : r.A0;
     r.Ah = r.Ah0;
     r.Theta.setZero();
+    if (r.inertia >= 0) {
+      double mass = 0;
+      int free = 0;
+      for (int k = 0; k < 3; ++k) {
+        const int e = m.equation(m.node_first_dof(n) + k);
+        if (e >= 0) mass += lumped[e], ++free;
+      }
+      if (free && mass > 0) r.J_per_mass = rn[r.inertia].J * (free / mass);
+    }
     node_rot_[n] = int(rot_.size());
     rot_.push_back(r);
   }
@@ -225,6 +235,11 @@ void NewmarkStep::add_exact_rotational_inertia(SparseMatrix& S, double cm) const
   }
 }
 
+double NewmarkStep::rotation_error2(const Rot& r, const Eigen::Vector3d& dTheta) const {
+  if (s_.rotation_error == NewmarkSettings::RotationError::Radians || r.J_per_mass.isZero()) return dTheta.squaredNorm();
+  return dTheta.dot(r.J_per_mass * dTheta) / (length_scale * length_scale);
+}
+
 double NewmarkStep::roundoff_floor() const {
   const Model& m = sys_.model();
   double x2 = 0;
@@ -267,6 +282,9 @@ StepResult NewmarkStep::solve(const State& s0, double h) {
   // --- predictor: ah1 = ah0 (u1 = u0 + h v0 + h^2/2 ah0; Theta = h Omega0 + h^2/2 Ah0; ah = a in Newmark) ---
   sys_.set_time(s0.t + h);
   m.state().dt = h;
+  // d v1 / d u1 (also with generalized-alpha): velocity-dependent forces (contact dashpots)
+  // put their -df/dv into the tangent with it.
+  m.state().velocity_per_displacement = s_.gamma / (s_.beta * h);
   std::vector<double> dq(n, 0.0);
   for (int e = 0; e < n; ++e) {
     const int d = m.equation_dof(e);
@@ -286,6 +304,7 @@ StepResult NewmarkStep::solve(const State& s0, double h) {
   // --- Newton corrector ---
   std::vector<double> r, d;
   double last_correction = 0.0, r_previous = 0.0;
+  int halvings = 0;  // of the last correction, by the line search
   using Tangent = NewmarkSettings::Tangent;
   const bool reuse = s_.tangent == Tangent::Reuse;
   for (int k = 0;; ++k) {
@@ -321,6 +340,20 @@ StepResult NewmarkStep::solve(const State& s0, double h) {
                     format_number(res.residual_norm) + ", force scale " + format_number(scale) + ")";
       return res;
     }
+    // Line search: a correction that raised the residual is halved (up to 4 times) before
+    // Newton goes on. Where contacts touch, the iterates otherwise cycle between two states
+    // (a contact's overlap or closest feature flipping) and the step fails after
+    // max_iterations; rotations halve exactly (exp(-d/2) exp(d) = exp(d/2)).
+    if (s_.line_search && k > 0 && halvings < 4 && res.residual_norm > r_previous) {
+      for (double& x : d) x *= -0.5;
+      sys_.apply_increment(d);
+      for (int e = 0; e < n; ++e) total[e] += d[e];
+      for (double& x : d) x = -x;
+      last_correction = norm(d);
+      ++halvings;
+      continue;
+    }
+    halvings = 0;
     const bool refactorize = reuse ? needs_factorization(k, res.residual_norm, r_previous, s_.tolerance * scale)
                                    : s_.tangent == Tangent::Full || k == 0;
     r_previous = res.residual_norm;
@@ -366,10 +399,39 @@ StepResult NewmarkStep::solve(const State& s0, double h) {
   for (const Rot& rt : rot_) {
     int free = 0;
     for (int k = 0; k < 3; ++k) free += m.equation(rt.dof0 + k) >= 0;
-    if (free) err2 += c * c * (rt.Ah - rt.Ah0).squaredNorm() * free / 3.0, count += free;
+    if (free) err2 += rotation_error2(rt, c * (rt.Ah - rt.Ah0)) * free / 3.0, count += free;
   }
   const double err = count ? std::sqrt(err2 / count) : 0.0;
   res.error = err / s_.error_tolerance;
+  if (s_.log_error) {  // which DOFs dominate the estimate: each body's share, and its largest DOF
+    const auto& bodies = m.bodies();
+    std::string line = "newmark: error at t = " + format_number(s0.t + h) + " (dt " + format_number(h) + "): " +
+                       format_number(res.error) + " x tolerance, " + std::to_string(res.iterations) + " iterations";
+    for (std::size_t b = 0; b < bodies.size(); ++b) {
+      double st2 = 0, sr2 = 0, mx = 0; int worst = -1;
+      for (int e = 0; e < n; ++e) {
+        const int dof = m.equation_dof(e), node = m.dof_node(dof);
+        if (node < bodies[b].first_node || node >= bodies[b].first_node + bodies[b].num_nodes) continue;
+        const int local = dof - m.node_first_dof(node);
+        if (local < 3) {
+          const double da = ga ? ahat1_[dof] - ahat_[dof] : st.a[dof] - s0.a[dof];
+          const double x = c * da / length_scale;
+          st2 += x * x;
+          if (std::abs(x) > mx) mx = std::abs(x), worst = dof;
+        }
+      }
+      for (const Rot& rt : rot_) {
+        if (rt.node < bodies[b].first_node || rt.node >= bodies[b].first_node + bodies[b].num_nodes) continue;
+        const double x2 = rotation_error2(rt, c * (rt.Ah - rt.Ah0));
+        sr2 += x2;
+        if (std::sqrt(x2) > mx) mx = std::sqrt(x2), worst = rt.dof0;
+      }
+      line += "; " + bodies[b].name + ": translations " + format_number(std::sqrt(st2 / count) / s_.error_tolerance) +
+              ", rotations " + format_number(std::sqrt(sr2 / count) / s_.error_tolerance) + ", largest " +
+              format_number(mx / s_.error_tolerance) + (worst >= 0 ? " at " + m.dof_name(worst) : std::string());
+    }
+    run_.log(line);
+  }
 
   // --- work of external and damping forces over the step (trapezoidal rule on the increment) ---
   const std::vector<double>& f_ext1 = sys_.external_force();

@@ -66,7 +66,13 @@ class NewmarkStep {
     Eigen::Matrix3d R0;
     Eigen::Vector3d W0, A0, W, A, Theta;     // material angular velocity/acceleration, step rotation
     Eigen::Vector3d Ah0, Ah;                 // material pseudo-accelerations (generalized-alpha)
+    // Error norm: a rotation counts as the displacement it gives at the node's radius of
+    // gyration, sqrt(dTheta^T J dTheta / m), J / m (m: the node's translational mass); 0 where
+    // the node has no free translational mass (its rotation then counts in rad).
+    Eigen::Matrix3d J_per_mass = Eigen::Matrix3d::Zero();
   };
+  // The squared error-norm weight of a rotation error dTheta (material) at node r.
+  double rotation_error2(const Rot& r, const Eigen::Vector3d& dTheta) const;
   void begin(const State& s0, double h);
   void update_kinematics();
   // f_ext - g - inertia - damping over the free equations; also the force scale.

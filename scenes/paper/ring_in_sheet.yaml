@@ -63,9 +63,14 @@ interactions:
 integrator:
   type: newmark
   t_end: "${ln(l_end) / lambda}"
-  dt: 1.0e-5
-  # The default generalized-alpha (rho_infinity 0.9) damps the modes a step cannot resolve
-  # (the beam's stiff rotary and axial modes) while staying second-order accurate.
+  dt: 1.0e-5           # the first step (the seed deflection's start transient); adaptive from there
+  dt_max: 0.01         # 1 % growth per step
+  # Growth is slow (inertia does not matter), so every mode a step does not resolve -- the
+  # beam's rotary and axial modes, the seed deflection's out-of-plane oscillation, the ring's
+  # bending modes once the steps pass 1/omega2 -- is annihilated within a step (generalized-
+  # alpha with rho_infinity 0: still second order on the resolved motion). With 0.9 the
+  # start's rotary ringing holds the step near 1e-4 s before contact (scenes/paper/README.md).
+  rho_infinity: 0
   damping: {ratio: 0.05, frequency: "${omega2}"}   # small subcritical viscous damping
 
 observers:

@@ -183,6 +183,60 @@ TEST(SheetScenes, PaperSheetTemplateStartsAsAStraightRodClosedIntoARing) {
   std::filesystem::remove_all(r.out);
 }
 
+// The template's default dynamics (Newmark, adaptive steps) through the ring's first contact
+// with the sheet, on a level-2 sheet with 64 elements: growth is slow, so the ring follows the
+// quasi-static path -- a circle of radius R_f l of a naturally straight rod, U_b = pi E I /
+// (R_f l), until the gap closes -- then pushes the sheet out. Before the step control weighted
+// rotations by the nodes' radius of gyration, annihilated the unresolved modes (rho_infinity 0)
+// and had the contact dashpot in the tangent, this run took 1,000s of steps of ~1e-5 s (see
+// scenes/paper/README.md); the step bound below is far from the ~20 steps it takes now, and
+// far below the earlier count.
+TEST(SheetScenes, PaperSheetTemplateGrowsQuasiStaticallyThroughFirstContactInFewSteps) {
+  tendril::Registry reg;
+  tendril::PluginLoader loader(reg);
+  SceneRun r = run(loader, "paper/ring_in_sheet.yaml", "paper_sheet_contact", {"level=2", "resolution=64", "l_end=1.03"});
+  ASSERT_EQ(r.stats.stop_reason, "t_end reached");
+  EXPECT_LE(r.stats.steps, 100);
+  const double R = r.param("R"), h = r.param("h"), rr = r.param("r"), R_f = r.param("R_f"), lambda = r.param("lambda");
+  const double EI = r.param("E_f") * M_PI * std::pow(rr, 4) / 4;
+  const Table q = read_csv(r.out + "/quantities.csv"), e = read_csv(r.out + "/energy.csv");
+  ASSERT_EQ(q.size(), e.size());
+  ASSERT_GE(q.size(), 5u);
+  EXPECT_EQ(q.front().at("hertz_coulomb.contacts_filament_sheet"), 0.0);
+  const double l_hi = (R - h / 2 - rr + 0.02 * rr) / R_f;  // the gap has closed (as in the static test)
+  double l_before = 1, l_first = 0;
+  int free_rows = 0;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    ASSERT_DOUBLE_EQ(q[i].at("time"), e[i].at("time"));
+    const double l = std::exp(lambda * q[i].at("time"));
+    if (q[i].at("hertz_coulomb.contacts_filament_sheet") == 0) {
+      l_before = l;
+      if (l_first == 0) {
+        // Free growth: inertia does not show, the ring is the grown circle, U_b(l) = U_b(1) / l
+        // (U_b(1) = pi E I / R_f up to the polygon's discretization).
+        const double Ub = e.front().at("filament.bending") / l;
+        EXPECT_NEAR(e[i].at("filament.bending"), Ub, 1e-4 * Ub) << "l = " << l;
+        ++free_rows;
+      }
+    } else if (l_first == 0) {
+      l_first = l;
+    }
+  }
+  EXPECT_GE(free_rows, 3);
+  EXPECT_NEAR(e.front().at("filament.bending"), M_PI * EI / R_f, 1e-3 * M_PI * EI / R_f);
+  ASSERT_GT(l_first, 1.0) << "the ring never touched the sheet";
+  EXPECT_LE(l_before, l_hi);
+  EXPECT_GT(q.back().at("sheet.enclosed_volume"), q.front().at("sheet.enclosed_volume") * (1 + 1e-3));
+  // (The normal forces carry the Kelvin-Voigt dashpot here, so only the overlaps' size is checked.)
+  const auto* contact = contact_model(*r.scene);
+  ASSERT_NE(contact, nullptr);
+  double deepest = 0;
+  for (const auto& c : contact->contacts(r.scene->model.view())) deepest = std::max(deepest, -c.gap);
+  EXPECT_GT(deepest, 0.0);
+  EXPECT_LT(deepest, 0.1 * rr);
+  std::filesystem::remove_all(r.out);
+}
+
 // Before it buckles, the ring in the field is a circle of radius rho = l R_f (1 - T/EA), the hoop
 // compression T = k N p rho^(p-1) / (2 pi) shortening it: the field energy is N k rho^p and the
 // bending energy pi E I / rho.

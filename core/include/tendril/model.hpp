@@ -72,6 +72,9 @@ struct ResolvedTie {
 struct State {
   double t = 0.0;
   double dt = 0.0;
+  // d v / d x of the integrator's update within the step (implicit dynamics: Newmark's
+  // gamma/(beta dt)); 0 in statics. Velocity-dependent forces add it times -df/dv to the tangent.
+  double velocity_per_displacement = 0.0;
   std::vector<double> x;  // 3 per node
   std::vector<double> q;  // 4 per node
   std::vector<double> v;  // per DOF

@@ -21,6 +21,10 @@ struct StateView {
   const double* a = nullptr;   // accelerations per DOF; may be null
   double t = 0.0;              // current (pseudo-)time
   double dt = 0.0;             // current step size (0 in statics)
+  // d v / d x of the integrator's update (implicit dynamics: gamma/(beta dt); 0 otherwise):
+  // a contribution with velocity-dependent forces f(x, v) adds this times -df/dv to its
+  // tangent, which is then the derivative of its force along the step's trajectory.
+  double velocity_per_displacement = 0.0;
 
   const double* pos(int n) const { return x + 3 * n; }
   const double* ref_pos(int n) const { return X + 3 * n; }
