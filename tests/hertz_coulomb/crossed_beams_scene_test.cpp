@@ -12,12 +12,14 @@
 #include "tendril/output.hpp"
 #include "tendril/plugin_loader.hpp"
 #include "tendril/scene.hpp"
+#include "tendril/system.hpp"
+#include "tendril/timers.hpp"
 
 namespace {
 
 const double r = 0.05, E = 1.0e7, nu = 0.3, F = 2.0;
 
-std::string scene(const std::string& pairs = "{sheet_sheet: false}") {
+std::string scene(const std::string& pairs = "{sheet_sheet: false}", const std::string& extra = "") {
   return R"(
 bodies:
   - name: lower
@@ -37,7 +39,7 @@ bodies:
     loads:
       - {all: true, force: [0, 0, -)" + tendril::format_double(F) + R"(], scale: {type: linear, slope: 1}}
 interactions:
-  - {type: hertz_coulomb, material: {E: [1.0e7], nu: [0.3]}, pairs: )" + pairs + R"(}
+  - {type: hertz_coulomb, material: {E: [1.0e7], nu: [0.3]}, pairs: )" + pairs + extra + R"(}
 integrator: {type: static, method: load, steps: 5, tolerance: 1e-12}
 # (The beams' own stiffness sets the solver's round-off floor, 1e-12 * max K_ii: E = 1e8 keeps it
 # at 2e-7 of the load. Their bending does not enter: a capsule is the chord between nodes.)
@@ -172,3 +174,50 @@ TEST(HertzCoulombScene, PairsAsAListSelectTheSearchedTypes) {
 }
 
 }  // namespace
+
+// In implicit dynamics the velocities move with the positions, v = v_0 + c (x - x_0) with
+// c = gamma/(beta h) (StateView::velocity_per_displacement): the interaction's tangent is the
+// derivative of its force along that path, the dashpot's -df/dv times c included.
+TEST(HertzCoulombScene, DashpotEntersTheTangentWithTheIntegratorsVelocityFactor) {
+  tendril::Registry reg;
+  tendril::PluginLoader loader(reg);
+  tendril::SceneOptions opt;
+  opt.output_dir = (std::filesystem::temp_directory_path() / "tendril_hertz_coulomb_dashpot").string();
+  auto s = tendril::load_scene_text(scene("{sheet_sheet: false}", ", damping: {coefficient: 50}"), "dashpot", opt, loader);
+  tendril::Model& m = s->model;
+  tendril::State& st = m.state();
+  st.v.assign(m.num_dofs(), 0.0);
+  st.a.assign(m.num_dofs(), 0.0);
+  for (int node : {2, 3}) {
+    st.x[3 * node + 2] = 0.0998;                  // overlap 2e-4
+    st.v[m.node_first_dof(node) + 2] = -0.01;     // approaching: the dashpot pushes back
+  }
+  auto tangent_and_fd = [&](double c, double& K, double& fd) {
+    st.velocity_per_displacement = c;
+    tendril::Timers timers;
+    tendril::System sys(m, timers);
+    sys.begin_step();
+    sys.evaluate(true);
+    const int dof = m.node_first_dof(2) + 2, e = m.equation(dof);
+    const tendril::SparseMatrix& T = sys.tangent();
+    K = T.value[T.find(e, e)];
+    const double eps = 1e-9;
+    std::vector<double> g[2];
+    for (int side = 0; side < 2; ++side) {
+      const double d = side ? -eps : eps;
+      st.x[3 * 2 + 2] += d, st.v[dof] += c * d;
+      sys.evaluate(false);
+      g[side] = sys.internal_force();
+      st.x[3 * 2 + 2] -= d, st.v[dof] -= c * d;
+    }
+    fd = (g[0][e] - g[1][e]) / (2 * eps);
+  };
+  double K0, fd0, K1, fd1;
+  tangent_and_fd(0.0, K0, fd0);
+  tangent_and_fd(2.0e3, K1, fd1);
+  EXPECT_NEAR(K0, fd0, 1e-5 * std::abs(fd0));
+  EXPECT_NEAR(K1, fd1, 1e-5 * std::abs(fd1));
+  // The dashpot's part is not small here (eta c = 1e5 N/m against a Hertz stiffness of ~3e4).
+  EXPECT_GT(K1 - K0, 0.5 * K0);
+  std::filesystem::remove_all(opt.output_dir);
+}
