@@ -46,11 +46,11 @@ Schema newmark_schema() {
                                  "length_scale (translations) or error_tolerance rad (rotations)")
       .defaults(1e-4)
       .positive();
-  s.string("rotation_error", "how rotations enter the local error norm: gyration (as the displacement "
-                             "sqrt(dTheta^T J dTheta / m) at the node's radius of gyration, over length_scale; "
-                             "rad where the node has no free translational mass) or radians")
-      .one_of({"gyration", "radians"})
-      .defaults(std::string("gyration"));
+  s.string("rotation_error", "how rotations enter the local error norm: radians, or gyration (as the "
+                             "displacement sqrt(dTheta^T J dTheta / m) at the node's radius of gyration, over "
+                             "length_scale; rad where the node has no free translational mass)")
+      .one_of({"radians", "gyration"})
+      .defaults(std::string("radians"));
   s.integer("desired_iterations", "Newton iterations per step above which adaptive steps stop growing")
       .defaults(std::int64_t(4))
       .at_least(1);
@@ -101,8 +101,8 @@ NewmarkSettings read_settings(const Params& p) {
   s.adaptive = p.boolean("adaptive");
   s.error_tolerance = p.real("error_tolerance");
   s.desired_iterations = int(p.integer("desired_iterations"));
-  s.rotation_error = p.string("rotation_error") == "radians" ? NewmarkSettings::RotationError::Radians
-                                                             : NewmarkSettings::RotationError::Gyration;
+  s.rotation_error = p.string("rotation_error") == "gyration" ? NewmarkSettings::RotationError::Gyration
+                                                              : NewmarkSettings::RotationError::Radians;
   s.indefinite_ldlt = p.string("indefinite") == "ldlt";
   s.log_newton = p.boolean("log_newton");
   s.line_search = p.boolean("line_search");

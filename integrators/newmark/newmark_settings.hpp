@@ -29,9 +29,9 @@ struct NewmarkSettings {
   bool adaptive = true;
   double error_tolerance = 1e-4;      // local error / length_scale (translations), rad (rotations)
   int desired_iterations = 4;
-  // How a rotation error enters the error norm: as the displacement at the node's radius of
-  // gyration (gyration, default) or in rad (radians).
-  enum class RotationError { Gyration, Radians } rotation_error = RotationError::Gyration;
+  // How a rotation error enters the error norm: in rad (radians, default) or as the
+  // displacement at the node's radius of gyration (gyration).
+  enum class RotationError { Gyration, Radians } rotation_error = RotationError::Radians;
   bool indefinite_ldlt = true;        // indefinite effective tangent: LDL^T (else reject the step)
   bool line_search = true;            // halve a Newton correction that raised the residual
   bool log_newton = false;            // log every Newton iteration's residual

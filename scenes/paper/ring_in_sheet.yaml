@@ -72,6 +72,9 @@ integrator:
   # alpha with rho_infinity 0: still second order on the resolved motion). With 0.9 the
   # start's rotary ringing holds the step near 1e-4 s before contact (scenes/paper/README.md).
   rho_infinity: 0
+  # A rotation error counts as the displacement it gives at the node's radius of gyration (about
+  # 0.58 r for the filament), not in rad: in rad the rotary ringing held the step at 1e-6 s.
+  rotation_error: gyration
   damping: {ratio: 0.05, frequency: "${omega2}"}   # small subcritical viscous damping
 
 observers:
