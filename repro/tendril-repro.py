@@ -329,7 +329,7 @@ def injection_vs_uniform(runner, size, out):
                 "the same morphology); tolerance: same n, contact and fold l 5 %%, U_b 3 %%" % (lam, l_end),
                 ["seed", "growth", "paper", "n", "strands", "first contact l", "fold l", "D", "U_b R_f/EI at the end",
                  "U_b l/(n^2 pi)", "wall", "same"], rows, os.path.join(out, "injection_vs_uniform.csv"))
-
+    return ok
 
 
 # ------------------------------------------------ the rigid sphere past first self-contact
