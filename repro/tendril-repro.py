@@ -485,7 +485,7 @@ def main(argv):
     args = ap.parse_args(argv)
     if args.list or not args.case:
         for name, fn in CASES.items():
-            print("%-16s %s" % (name, fn.__doc__.strip().splitlines()[0]))
+            print("%-*s  %s" % (max(map(len, CASES)), name, fn.__doc__.strip().splitlines()[0]))
         return 0 if args.list else 2
     if args.case not in CASES:
         print("tendril repro: no case '%s' (known: %s)" % (args.case, ", ".join(CASES)), file=sys.stderr)
