@@ -3,6 +3,7 @@
 // torsion, its nodal triads). Definitions, choices and the closed-form values the tests use:
 // docs/order-parameters.md.
 #include <array>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -67,6 +68,18 @@ inline int loop_count(const std::vector<Point>& points, double contact_distance,
 // The smallest distance between segments of a closed centreline that lie more than an eighth of
 // its length apart along it (from their nearest ends): first self-contact when it reaches 2r.
 double far_distance(const std::vector<Point>& points);
+
+// Coil inclination theta of the spiral (paper, Supplementary Note 2, eq. 2's relation
+// l = (R_f/r) sin theta + pi/2 - theta): the angular half-width of the equatorial band the coil
+// covers. Axis: least spread of the tangents; coil: nodes below latitude pi/4 whose tangent is
+// within max_tilt of their latitude circle; theta = sqrt(3 <lat^2> + (r/R)^2) over the coil's
+// length, exact for touching rows of tube radius r on the sphere of mean radius R.
+struct CoilInclination {
+  double theta = NAN;          // rad
+  double coil_fraction = 0;    // the coil's share of the length
+  Point axis{};
+};
+CoilInclination coil_inclination(const std::vector<Point>& points, double radius, double max_tilt = 0.349065850398865915);
 
 // Torsional order <theta_3^2> L^2 = L int theta_3^2 ds of a chain of nodes with triads
 // (unit quaternions w, x, y, z, director d1 = tangent), relative to reference triads: per

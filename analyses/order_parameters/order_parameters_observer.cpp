@@ -101,6 +101,8 @@ OrderParametersObserver::OrderParametersObserver(const ObserverArgs& args)
   want_winding_ = p.boolean("compute.winding");
   want_loops_ = p.boolean("compute.loops");
   want_far_ = p.boolean("compute.far_distance");
+  want_coil_ = p.boolean("compute.coil_inclination");
+  coil_max_tilt_ = p.real("coil.max_tilt");
   want_energies_ = p.boolean("compute.energies");
   want_phase_ = p.boolean("compute.phase");
   if (want_phase_ && !(want_D_ && want_chirality_ && want_torsion_ && want_winding_))
@@ -119,9 +121,9 @@ OrderParametersObserver::OrderParametersObserver(const ObserverArgs& args)
   bool closed = true;
   chain_ = walk_chain(b.element->output(view).cells, b.first_node, b.num_nodes, closed, p.where("body"), body_name_);
   closed_ = closed;
-  if (!closed_ && (want_D_ || want_winding_ || want_loops_ || want_chirality_ || want_far_))
+  if (!closed_ && (want_D_ || want_winding_ || want_loops_ || want_chirality_ || want_far_ || want_coil_))
     throw InputError(p.where("body"), "body '" + body_name_ +
-                                          "' is an open filament: turning disorder, winding, loops, far distance and "
+                                          "' is an open filament: turning disorder, winding, loops, far distance, coil inclination and "
                                           "chirality are "
                                           "defined here for rings (set those compute.* keys false)");
   if (want_torsion_ && b.element->dofs_per_node() != 6)
@@ -133,8 +135,8 @@ OrderParametersObserver::OrderParametersObserver(const ObserverArgs& args)
     const ContactSurface surface = b.element->contact_surface();
     if (!surface.segments.empty()) radius_ = surface.segments.front().radius;
   }
-  if ((want_chirality_ || want_loops_ || want_phase_) && !(radius_ > 0))
-    throw InputError(p.where("section.r"), "the chirality, loops and phase need the filament radius: give section.r");
+  if ((want_chirality_ || want_loops_ || want_phase_ || want_coil_) && !(radius_ > 0))
+    throw InputError(p.where("section.r"), "the chirality, loops, coil inclination and phase need the filament radius: give section.r");
 
   if (p.has("EI")) EI_ = p.real("EI");
   else if (p.has("material.E") && radius_ > 0) EI_ = p.real("material.E") * std::numbers::pi * std::pow(radius_, 4) / 4;
@@ -159,6 +161,7 @@ OrderParametersObserver::OrderParametersObserver(const ObserverArgs& args)
   if (want_winding_) columns_.insert(columns_.end(), {"winding_number", "strands"});
   if (want_loops_ || want_phase_) columns_.insert(columns_.end(), {"self_contacts", "loops"});
   if (want_far_) columns_.push_back("far_distance");
+  if (want_coil_) columns_.insert(columns_.end(), {"coil_inclination", "coil_fraction"});
   if (fraction_source_ >= 0) columns_.push_back("contact_fraction");
   if (want_energies_) {
     columns_.insert(columns_.end(), {"bending", "torsion", "membrane"});
@@ -217,6 +220,11 @@ void OrderParametersObserver::observe(const Run& run, const StepInfo& info) {
     v["loops"] = sc.loops;
   }
   if (want_far_) v["far_distance"] = order::far_distance(x);
+  if (want_coil_) {
+    const auto coil = order::coil_inclination(x, radius_, coil_max_tilt_);
+    v["coil_inclination"] = coil.theta;
+    v["coil_fraction"] = coil.coil_fraction;
+  }
   if (fraction_source_ >= 0)
     for (const auto& [name, value] : system.model().interactions()[fraction_source_].model->quantities(view))
       if (name == fraction_key_) v["contact_fraction"] = in.contact_fraction = value;

@@ -44,7 +44,8 @@ class OrderParametersObserver : public Observer {
   int chirality_every_ = 1, observations_ = 0;
   double last_chirality_ = 0;
   bool want_D_ = true, want_chirality_ = true, want_torsion_ = true, want_winding_ = true, want_loops_ = true,
-       want_energies_ = true, want_phase_ = true, want_far_ = true;
+       want_energies_ = true, want_phase_ = true, want_far_ = true, want_coil_ = true;
+  double coil_max_tilt_ = 0;  // rad: a coil node's tangent within this of its latitude circle
   int resolution_ = 4;
   double radius_ = 0;       // tube radius for the chirality and loops
   double contact_gap_ = 0;  // loops: centrelines within 2 r (1 + gap) touch

@@ -18,12 +18,17 @@ void register_types(tendril::Registry& r) {
   s.boolean("compute.winding", "winding number and strands through a half-plane").defaults(true);
   s.boolean("compute.loops", "number of loops (arcs closed by one self-contact)").defaults(true);
   s.boolean("compute.far_distance", "smallest distance between centreline segments more than L/8 apart along the ring (first self-contact at 2r)").defaults(true);
+  s.boolean("compute.coil_inclination", "coil inclination theta of the spiral (band half-width of the coil) and the coil's share of the length").defaults(true);
   s.boolean("compute.energies", "U_b, U_t, U_m in units of E_f I_f / R_f (needs material.E or EI)").defaults(true);
   s.boolean("compute.phase", "phase from D, 1 - S, torsion and winding").defaults(true);
   s.boolean("compute.contact_fraction", "sheet self-contact fraction Omega_c/Omega (from an interaction reporting self_contact_fraction.<sheet>)")
       .defaults(false);
   s.integer("chirality.every", "compute 1 - S on every k-th observation and the last (it is the costly one)").defaults(std::int64_t{1}).at_least(1);
   s.integer("chirality.resolution", "grid cells per tube radius for the overlap (error ~ 1/resolution^2)").defaults(std::int64_t(4)).at_least(1).at_most(32);
+  s.real("coil.max_tilt", "rad", "coil inclination: a node belongs to the coil when its tangent is within this angle of its latitude circle")
+      .defaults(20 * std::numbers::pi / 180)
+      .positive()
+      .less_than(std::numbers::pi / 2);
   s.real("loops.contact_gap", "-", "centrelines within 2 r (1 + gap) count as touching").defaults(0.05).non_negative();
   s.real("material.E", "Pa", "filament Young's modulus, for E_f I_f = E pi r^4 / 4").optional().positive();
   s.real("material.nu", "-", "filament Poisson's ratio, for G_f J_f").defaults(1.0 / 3.0).greater_than(-1.0).less_than(0.5);
