@@ -11,6 +11,7 @@ Exit status: 0 reproduced within the stated tolerance, 1 not reproduced or a run
 """
 import argparse
 import csv
+import json
 import math
 import os
 import shutil
@@ -366,14 +367,16 @@ def bending_energy(runner, size, out):
     the poles), "in excellent agreement" with its simulations, weakly oscillating. Ours: the
     order_parameters observer's `bending` (U_b R_f/(E_f I_f), the beam's bending energy part as in
     energy.csv) at a few l, against `tendril reference` at sigma = 20 (eq. 1 before l*, eq. 2 after).
-    The picture (OUT/bending_energy.png) also draws the coil inclination theta(l) of eq. 2's
-    relation l = (R_f/r) sin theta + pi/2 - theta; ours is not measured yet (it needs the
-    centreline, which the run does not write).
+    The coil inclination theta (the inset): eq. 2's relation l = (R_f/r) sin theta + pi/2 - theta
+    against the observer's `coil_inclination`, the angular half-width of the band the coil's turns
+    cover (docs/order-parameters.md); within [-0.25, 2] r/R_f of eq. 2's (repro/README.md says
+    why). The picture (OUT/bending_energy.png) draws both.
     """
     quick = size == "quick"
     sigma = 20
-    settings = {"resolution": 64, "l_end": 3} if quick else {"resolution": 128, "l_end": 4}
-    points = [1.5, 2.0, 2.5, 2.9] if quick else [1.5, 2.0, 2.5, 3.0, 3.5, 3.85]
+    settings = {"resolution": 64, "l_end": 4} if quick else {"resolution": 128, "l_end": 4}
+    points = [1.5, 2.0, 2.5, 3.0, 3.5, 3.85]
+    theta_points = [2.5, 3.0, 3.5, 3.85]
     tol_eq1, tol_eq2 = 0.03, (0.08 if quick else 0.06)  # relative
     # 41 reference points (each eq. 1 point is a shooting solve: 200 took a minute); the checked l
     # are the reference's own points nearest to `points`, ours interpolated between observations.
@@ -397,11 +400,32 @@ def bending_energy(runner, size, out):
                 % (sigma, settings["resolution"], lstar, wall, "" if complete else ", DID NOT REACH l_end"),
                 ["l", "reference", "paper", "tendril", "vs paper", "tolerance", "within"], rows,
                 os.path.join(out, "bending_energy.csv"))
-    plot_bending_energy(ref, op, lstar, sigma, os.path.join(out, "bending_energy.png"))
+    # The inset: theta in units of the tube's angular radius rho = r / R_f (one turn more in the
+    # band moves its edge by rho). Eq. 2 counts theta R_f / r turns continuously and assumes the
+    # densest coil, so ours is not below it (less the 0.25 rho the two resolutions differ by);
+    # ours is wider by the packing's gaps, the shorter S-curves and rearrangements of one turn:
+    # at most 2 rho (measured: 0.7 to 1.7 rho at 64 and 128 elements, repro/README.md).
+    with open(os.path.join(run_dir, "order_parameters.json")) as f:
+        used = json.load(f)  # the observer's r and R_f = L(0) / 2 pi (R - r in the rigid sphere)
+    rho = number(used.get("radius")) / number(used.get("R_f"))
+    low, high = -0.25, 2.0
+    theta_rows = []
+    for l in [min(grid, key=lambda g: abs(g - x)) for x in theta_points]:
+        paper, ours = number(ref[grid.index(l)]["theta"]), interpolate(op, "l", "coil_inclination", l)
+        diff = (ours - paper) / rho
+        good = math.isfinite(diff) and low <= diff <= high
+        ok &= good
+        theta_rows.append(["%.4f" % l, "%.4f" % paper, "%.4f" % ours, "%+.2f" % diff, "%.3f" % interpolate(op, "l", "coil_fraction", l),
+                           "%g..%g" % (low, high), "yes" if good else "NO"])
+    print_table("Fig. 3a inset: coil inclination theta (rad) of the spiral, eq. 2's l = (R_f/r) sin theta + pi/2 - theta "
+                "against the band half-width of our coil (r/R_f = %.4f)" % rho,
+                ["l", "eq. 2", "tendril", "(tendril - eq. 2) R_f/r", "coil share", "tolerance", "within"], theta_rows,
+                os.path.join(out, "bending_energy_theta.csv"))
+    plot_bending_energy(ref, op, lstar, sigma, os.path.join(out, "bending_energy.png"), rho, low, high)
     return ok
 
 
-def plot_bending_energy(ref, op, lstar, sigma, path):
+def plot_bending_energy(ref, op, lstar, sigma, path, rho, low, high):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -413,10 +437,17 @@ def plot_bending_energy(ref, op, lstar, sigma, path):
     ax.axvline(lstar, color="0.6", lw=0.8)
     ax.set(xscale="log", yscale="log", xlabel="l", ylabel="U_b R_f / (E_f I_f)", title="sigma = %d" % sigma)
     ax.legend()
-    axt.plot(col(ref, "l"), col(ref, "theta"), "k-", label="eq. 2: l = (R_f/r) sin theta + pi/2 - theta")
+    eq2 = [r for r in ref if math.isfinite(number(r.get("theta")))]
+    axt.plot(col(eq2, "l"), col(eq2, "theta"), "k-", label="eq. 2: l = (R_f/r) sin theta + pi/2 - theta")
+    axt.fill_between(col(eq2, "l"), [t + low * rho for t in col(eq2, "theta")], [t + high * rho for t in col(eq2, "theta")],
+                     color="0.85", label="checked: eq. 2 %+g .. %+g r/R_f" % (low, high))
+    after = [r for r in op if number(r.get("l")) > lstar]
+    axt.plot(col(after, "l"), col(after, "coil_inclination"), "C0.", ms=3, label="tendril: band half-width of the coil")
     axt.axvline(lstar, color="0.6", lw=0.8)
-    axt.set(xlabel="l", ylabel="coil inclination theta (rad)", title="inset of Fig. 3a")
-    axt.legend()
+    # Just past l* the saddle is no coil yet (its lobes read up to 0.7 rad): the axis stops at 0.3.
+    axt.set(xlabel="l", ylabel="coil inclination theta (rad)", title="inset of Fig. 3a", ylim=(0, 0.3),
+            xlim=(lstar - 0.1, max(col(ref, "l"))))
+    axt.legend(loc="upper left", fontsize=8)
     fig.tight_layout()
     tmp = path + ".tmp%d.png" % os.getpid()
     fig.savefig(tmp, dpi=120)

@@ -2,6 +2,7 @@
 """Test of `tendril repro`: each case at its quick size through the CLI; the exit status, the
 printed comparison and the table it wrote agree, and the numbers are the paper's."""
 import csv
+import math
 import os
 import shutil
 import subprocess
@@ -105,7 +106,7 @@ def bending_energy(tendril, tmp):
     """Fig. 3a at sigma = 20: ours against eq. 1 and eq. 2 of `tendril reference`, each value
     also computed here from the reference directly (not from the table it is checked against)."""
     p, rows = run_case(tendril, tmp, "bending_energy")
-    ref = subprocess.run([tendril, "reference", "--sigma", "20", "--l", "1:3", "--points", "41"],
+    ref = subprocess.run([tendril, "reference", "--sigma", "20", "--l", "1:4", "--points", "41"],
                          capture_output=True, text=True)
     check(ref.returncode == 0, "bending_energy: tendril reference runs")
     table = {float(r["l"]): r for r in csv.DictReader(ref.stdout.splitlines())}
@@ -124,6 +125,28 @@ def bending_energy(tendril, tmp):
     check(kinds == {"eq1", "eq2"}, "bending_energy: both sides of l* are checked (%s)" % sorted(kinds))
     check(os.path.getsize(os.path.join(tmp, "bending_energy", "bending_energy.png")) > 10000,
           "bending_energy: the picture is written")
+    # The inset: our coil's band half-width against eq. 2's theta, solved here from the paper's
+    # l = (R_f/r) sin theta + pi/2 - theta with R_f/r = sigma - 1 = 19 (the rigid sphere's R_f = R - r).
+    # Ours lies above (eq. 2 assumes the densest coil) by at most two tube radii r/R_f: at 64 and
+    # 128 elements it was +0.7 .. +1.7 r/R_f, the two within 0.22 r/R_f of each other (repro/README.md).
+    rho = 1 / 19
+
+    def eq2_theta(l):
+        lo, hi = 0.0, math.pi / 2
+        for _ in range(80):
+            mid = 0.5 * (lo + hi)
+            lo, hi = (mid, hi) if (1 / rho) * math.sin(mid) + math.pi / 2 - mid < l else (lo, mid)
+        return lo
+
+    theta_rows = read_table(os.path.join(tmp, "bending_energy", "bending_energy_theta.csv"))
+    check(len(theta_rows) >= 3 and min(float(r["l"]) for r in theta_rows) > l_star and max(float(r["l"]) for r in theta_rows) > 3.5,
+          "bending_energy: theta at three or more l past l* up to l > 3.5: %s" % [r["l"] for r in theta_rows])
+    for r in theta_rows:
+        l, ours = float(r["l"]), float(r["tendril"])
+        paper = eq2_theta(l)
+        check(abs(float(r["eq. 2"]) - paper) < 1e-3, "bending_energy: eq. 2's theta at l = %g: %s, solved here %.4f" % (l, r["eq. 2"], paper))
+        check(-0.25 <= (ours - paper) / rho <= 2, "bending_energy: theta at l = %g: %g against eq. 2 %.4f" % (l, ours, paper))
+        check(r["tendril"] in p.stdout, "bending_energy: the theta table printed is the table written")
 
 
 def disorder_friction(tendril, tmp):
