@@ -71,9 +71,10 @@ double far_distance(const std::vector<Point>& points);
 
 // Coil inclination theta of the spiral (paper, Supplementary Note 2, eq. 2's relation
 // l = (R_f/r) sin theta + pi/2 - theta): the angular half-width of the equatorial band the coil
-// covers. Axis: least spread of the tangents; coil: nodes below latitude pi/4 whose tangent is
-// within max_tilt of their latitude circle; theta = sqrt(3 <lat^2> + (r/R)^2) over the coil's
-// length, exact for touching rows of tube radius r on the sphere of mean radius R.
+// covers. Axis: least spread of the tangents (retaken from the coil's alone); coil: nodes below
+// latitude pi/4 whose tangent is within max_tilt of their latitude circle; theta =
+// sqrt(3 <lat^2> + (r/R)^2) over the coil's length, exact for touching rows of tube radius r on
+// the sphere of mean radius R. NaN without a radius.
 struct CoilInclination {
   double theta = NAN;          // rad
   double coil_fraction = 0;    // the coil's share of the length
