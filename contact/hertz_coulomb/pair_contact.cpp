@@ -1,8 +1,10 @@
 #include "pair_contact.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
+#include "capsule_line.hpp"
 #include "distance_derivatives.hpp"
 #include "point_triangle.hpp"
 #include "primitive_distance.hpp"
@@ -53,6 +55,93 @@ double distance_rate(const Eigen::VectorXd& grad, const Vec3* v, int n) {
   return r;
 }
 
+// The samples of a capsule–sheet pair, each with its closest point on the triangle and its
+// weight (capsule_line.hpp).
+template <class F>
+void for_each_sample(const CapsuleSampling& sampling, const Vec3* x, F&& f) {
+  for (int q = 0; q < sampling.samples(); ++q) f(sample_triangle(sampling.parameter(q), x), sampling.weight(q));
+}
+
+PairLag begin_line_step(const PairLaw& law, const Vec3* x, const Vec3* v) {
+  PairLag lag;
+  // capsule–sheet: R* is the capsule's radius (hertz.hpp).
+  lag.sampling = capsule_sampling((x[1] - x[0]).norm(), law.effective_radius);
+  double force = 0, stiffness = 0, line_k = 0, nearest = INFINITY;
+  std::array<double, max_pair_vertices> weights{};
+  Vec3 normal = Vec3::Zero();
+  // Not touching: the nearest sample's points, which the next step's carry-over starts from.
+  for_each_sample(lag.sampling, x, [&](const ClosestPair& p, double) {
+    if (p.distance > 0 && p.distance < nearest) {
+      nearest = p.distance;
+      lag.weights = p.c;
+      lag.friction.normal = (p.point_a - p.point_b) / p.distance;
+    }
+  });
+  for_each_sample(lag.sampling, x, [&](const ClosestPair& p, double w) {
+    const double delta = law.offset - p.distance;
+    if (!(delta > 0 && p.distance > 0)) return;
+    const double rate = -distance_rate(distance_gradient(p), v, 5);
+    const double f = kelvin_voigt(w * law.k, law.damping, delta, rate, law.effective_mass).force;
+    if (!(f > 0)) return;
+    force += f;
+    for (int k = 0; k < 5; ++k) weights[k] += f * p.c[k];
+    normal += f * (p.point_a - p.point_b) / p.distance;
+    stiffness += w * mindlin_tangential_stiffness(law.shear_modulus, law.effective_radius, delta);
+    line_k += w * law.k;
+  });
+  if (force > 0 && normal.norm() > 0) {
+    for (int k = 0; k < 5; ++k) lag.weights[k] = weights[k] / force;
+    lag.touching = true;
+    lag.friction.normal = normal.normalized();
+    lag.friction.normal_force = force;
+    lag.friction.stiffness = stiffness;
+    lag.line_stiffness = line_k;
+  }
+  return lag;
+}
+
+// The normal part of a capsule–sheet pair: the sum over its samples.
+void evaluate_line(const PairLaw& law, const PairLag& lag, const Vec3* x, const Vec3* v, PairResult& r) {
+  const int n = 5, dofs = 3 * n;
+  if (!may_touch(PairType::capsule_sheet, x, law.offset)) {
+    r.delta = law.offset - distance_lower_bound(PairType::capsule_sheet, x);
+    return;
+  }
+  double deepest = -INFINITY, depth_sum = 0;
+  Vec3 point = Vec3::Zero(), normal = Vec3::Zero();
+  Eigen::VectorXd vel;
+  if (v) {
+    vel.resize(dofs);
+    for (int k = 0; k < n; ++k) vel.segment<3>(3 * k) = v[k];
+  }
+  for_each_sample(lag.sampling, x, [&](const ClosestPair& p, double w) {
+    const double delta = law.offset - p.distance;
+    deepest = std::max(deepest, delta);
+    if (!(delta > 0 && p.distance > 0)) return;
+    const DistanceDerivatives d = distance_derivatives(p, x);
+    const double rate = -distance_rate(d.gradient, v, n);
+    const NormalForce f = kelvin_voigt(w * law.k, law.damping, delta, rate, law.effective_mass);
+    r.active = true;
+    r.energy += hertz(w * law.k, delta).energy;
+    r.normal_force += f.force;
+    r.damping_power += f.dissipation;
+    r.force += f.force * d.gradient;
+    r.stiffness += f.d_delta * d.gradient * d.gradient.transpose() - f.force * d.hessian;
+    if (v && f.d_rate != 0) {
+      r.stiffness += f.d_rate * d.gradient * (d.hessian * vel).transpose();
+      r.damping += f.d_rate * d.gradient * d.gradient.transpose();
+    }
+    depth_sum += delta;
+    point += delta * p.point_a;
+    normal += delta * d.normal;
+  });
+  r.delta = std::isfinite(deepest) ? deepest : law.offset - distance_lower_bound(PairType::capsule_sheet, x);
+  if (r.active) {
+    r.point = point / depth_sum;
+    r.normal = normal.norm() > 0 ? Vec3(normal.normalized()) : Vec3::Zero();
+  }
+}
+
 }  // namespace
 
 Vec3 relative_position(const PairLag& lag, const Vec3* x, int vertices) {
@@ -62,6 +151,7 @@ Vec3 relative_position(const PairLag& lag, const Vec3* x, int vertices) {
 }
 
 PairLag begin_pair_step(PairType type, const PairLaw& law, const Vec3* x, const Vec3* v) {
+  if (type == PairType::capsule_sheet) return begin_line_step(law, x, v);
   const int n = pair_vertices(type);
   const ClosestPair pair = closest(type, x);
   PairLag lag;
@@ -115,9 +205,11 @@ PairResult evaluate_pair(PairType type, const PairLaw& law, const PairLag& lag, 
   r.damping = Eigen::MatrixXd::Zero(dofs, dofs);
   r.friction.next = history;
 
-  const bool close = may_touch(type, x, law.offset);
+  const bool line = type == PairType::capsule_sheet;
+  if (line) evaluate_line(law, lag, x, v, r);
+  const bool close = !line && may_touch(type, x, law.offset);
   const ClosestPair pair = close ? closest(type, x) : ClosestPair{};
-  r.delta = law.offset - (close ? pair.distance : distance_lower_bound(type, x));
+  if (!line) r.delta = law.offset - (close ? pair.distance : distance_lower_bound(type, x));
   if (close && r.delta > 0 && pair.distance > 0) {
     r.active = true;
     r.point = pair.point_a;
@@ -147,7 +239,9 @@ PairResult evaluate_pair(PairType type, const PairLaw& law, const PairLag& lag, 
     if (tangent == FrictionTangent::lagged) {
       r.friction = friction_lagged(law.mu, lag.friction, history, xs);
     } else {
-      const double k = law.k, offset = law.offset;
+      // A line contact's normal force as a function of its load centre's distance: the touching
+      // samples' constants together (the sum of the samples' forces at equal depths).
+      const double k = line ? lag.line_stiffness : law.k, offset = law.offset;
       r.friction = friction_exact(law.mu, lag.friction.stiffness, history, xs, y, [k, offset](double d) {
         const HertzResponse h = hertz(k, offset - d);
         return NormalOfDistance{h.force, -h.stiffness};

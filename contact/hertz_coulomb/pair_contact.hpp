@@ -18,6 +18,7 @@
 
 #include <Eigen/Core>
 
+#include "capsule_line.hpp"
 #include "closest_pair.hpp"
 #include "friction.hpp"
 #include "hertz.hpp"
@@ -48,6 +49,10 @@ struct PairLag {
   std::array<double, max_pair_vertices> weights{};  // material points: x_rel = sum_k w_k x_k
   FrictionLag friction;
   bool touching = false;  // overlapping at the step's beginning (else no friction in this step)
+  // Capsule–sheet pairs: the capsule's samples (capsule_line.hpp). Friction acts at the samples'
+  // load centre: weights, normal and normal force are the samples' force-weighted means and sums.
+  CapsuleSampling sampling;
+  double line_stiffness = 0;  // sum of the touching samples' Hertz constants (the exact friction form's F_n(d))
 };
 
 // v: vertex velocities (may be null: no damping contribution).

@@ -11,6 +11,7 @@
 // - every overlap is the Hertz overlap of its normal force, and stays a small part of r.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -78,19 +79,30 @@ const tendril::ContactModel* contact_model(const tendril::LoadedScene& s) {
   return nullptr;
 }
 
-// Every active pair's overlap is the Hertz overlap (F/k)^(2/3) of its normal force (k for a
-// capsule on the sheet, 4/3 E* sqrt(r)), and below a tenth of r.
-void expect_hertz_overlaps(const tendril::LoadedScene& s, double r, double E_f, double E_s, double nu) {
+// Every active filament–sheet pair is a line contact (contact/hertz_coulomb/capsule_line.hpp):
+// Hertz spheres of radius r along the capsule, weights w_q summing to L_e / r, each end sample's
+// w = (L_e / r) / (2 pieces). Its normal force, the sum of w_q k delta_q^(3/2) over the touching
+// samples, lies between the deepest sample's share at the end weight and the whole capsule at
+// the deepest overlap (k = 4/3 E* sqrt(r)); and no overlap reaches a tenth of r. The weights come
+// from the capsule's chord at the step's beginning, within 1 % of the grown arc length given.
+void expect_hertz_overlaps(const tendril::LoadedScene& s, double r, double E_f, double E_s, double nu,
+                           double element_length) {
   const auto* contact = contact_model(s);
   ASSERT_NE(contact, nullptr);
   const double Estar = 1.0 / ((1 - nu * nu) / E_f + (1 - nu * nu) / E_s);
   const double k = 4.0 / 3.0 * Estar * std::sqrt(r);
+  const double beads = element_length / r;
+  const int pieces = std::clamp(int(std::ceil(beads)), 2, 15);
   const auto records = contact->contacts(s.model.view());
   ASSERT_FALSE(records.empty());
   double deepest = 0;
   for (const auto& c : records) {
     deepest = std::max(deepest, -c.gap);
-    if (c.gap < 0 && c.normal_force > 0) EXPECT_NEAR(-c.gap, std::pow(c.normal_force / k, 2.0 / 3.0), 1e-6 * r);
+    if (c.gap < 0 && c.normal_force > 0) {
+      const double point = k * std::pow(-c.gap, 1.5);
+      EXPECT_GE(c.normal_force, 0.99 * beads / (2 * pieces) * point);
+      EXPECT_LE(c.normal_force, 1.01 * beads * point);
+    }
   }
   EXPECT_LT(deepest, 0.1 * r);
 }
@@ -127,7 +139,8 @@ TEST(SheetScenes, RingInSheetTouchesTheSheetWhereTheGapClosesAndStretchesIt) {
   const Table e = read_csv(r.out + "/energy.csv");
   const double EI = r.param("E_f") * M_PI * std::pow(rr, 4) / 4;
   EXPECT_NEAR(e.front().at("filament.bending"), M_PI * EI / R_f, 1e-3 * M_PI * EI / R_f);
-  expect_hertz_overlaps(*r.scene, rr, r.param("E_f"), r.param("E_s"), r.param("nu"));
+  expect_hertz_overlaps(*r.scene, rr, r.param("E_f"), r.param("E_s"), r.param("nu"),
+                        2 * M_PI * R_f * 1.007 / 64);
   std::filesystem::remove_all(r.out);
 }
 
@@ -162,7 +175,7 @@ TEST(SheetScenes, ShrinkingSheetFollowsItsReferenceUntilItMeetsTheRing) {
   const Table e = read_csv(r.out + "/energy.csv");
   const double EI = r.param("E_f") * M_PI * std::pow(rr, 4) / 4, Ub = M_PI * EI / r.param("R_f");
   EXPECT_NEAR(e.back().at("filament.bending"), Ub, 2e-3 * Ub);
-  expect_hertz_overlaps(*r.scene, rr, r.param("E_f"), r.param("E_s"), r.param("nu"));
+  expect_hertz_overlaps(*r.scene, rr, r.param("E_f"), r.param("E_s"), r.param("nu"), 2 * M_PI * r.param("R_f") / 64);
   std::filesystem::remove_all(r.out);
 }
 
