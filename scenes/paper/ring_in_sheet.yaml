@@ -6,8 +6,8 @@
 #   tendril check scenes/paper/ring_in_sheet.yaml --set sigma=30 --set mu=0.5
 #   tendril run   scenes/paper/ring_in_sheet.yaml --set seed=2 --out out/sheet_s2
 # Cost: every Newton iteration factorizes the whole model; steps of 1e-3 s and more after the
-# start. Growth stops converging at l = 1.009 on a level-3 sheet (a kink of the capsule-face
-# contact, scenes/paper/README.md "Known limits"), so the ring's self-contact is not reached yet.
+# start. On a level-3 sheet growth to l = 1.2 takes 194 steps and 92 s of CPU
+# (scenes/paper/README.md "Known limits").
 scene: {name: ring-in-sheet, description: "the paper's ring filament growing in a closed elastic sheet"}
 
 parameters:
@@ -65,7 +65,7 @@ integrator:
   type: newmark
   t_end: "${ln(l_end) / lambda}"
   dt: 1.0e-5           # the first step (the seed deflection's start transient); adaptive from there
-  # up to dt_max = 100 dt: longer steps run into the capsule-face kink sooner (scenes/paper/README.md)
+  # up to dt_max = 100 dt
   # Growth is slow (inertia does not matter), so every mode a step does not resolve -- the
   # beam's rotary and axial modes, the seed deflection's out-of-plane oscillation, the ring's
   # bending modes once the steps pass 1/omega2 -- is annihilated within a step (generalized-
