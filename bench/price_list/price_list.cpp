@@ -6,7 +6,7 @@
 // between rows are side by side. Output: price_list.csv and price_list_context.txt (README.md).
 //
 //   bench_price_list [--quick] [--out DIR] [--reps N] [--elements 64,128,...] [--large 4000,...]
-//                    [--reference N] [--l-bending 1.8] [--commit HASH]
+//                    [--reference N] [--l-bending 1.8] [--only TEXT] [--commit HASH]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -74,15 +74,16 @@ std::vector<Setting> grid() {
   return s;
 }
 
-// The few settings also measured at the --large resolutions (one repetition).
+// The few settings also measured at the --large resolutions: the candidates for a sweep.
 std::vector<Setting> large_grid() {
   return {static_setting("1.0e-8", "0.2", "full"), static_setting("1.0e-8", "0.8", "full"),
-          static_setting("1.0e-8", "0.2", "reuse"), newmark_setting("reuse", "1.0e-4"),
+          newmark_setting("reuse", "1.0e-3"), newmark_setting("reuse", "1.0e-4"),
           newmark_setting("reuse", "3.0e-4", "rho_infinity: 0.5")};
 }
 
-// The reference: the static path with a tight Newton tolerance and short arcs.
-Setting reference_setting() { return static_setting("1.0e-10", "0.05", "full"); }
+// The reference: the static path with a tight Newton tolerance and half the arc length (at 128
+// elements a quarter of it moves l* by 8e-6 and U_b by 5e-7).
+Setting reference_setting() { return static_setting("1.0e-10", "0.1", "full"); }
 
 struct Row {
   Setting setting;
@@ -142,7 +143,7 @@ std::string load_average() {
 int usage(const char* why) {
   std::fprintf(stderr,
                "bench_price_list: %s\nusage: bench_price_list [--quick] [--out DIR] [--reps N] [--elements 64,128,...] "
-               "[--large 4000,...] [--reference N] [--l-bending L] [--commit HASH]\n",
+               "[--large 4000,...] [--reference N] [--l-bending L] [--only TEXT] [--commit HASH]\n",
                why);
   return 2;
 }
@@ -150,9 +151,9 @@ int usage(const char* why) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string dir = ".", commit = "unknown", command;
+  std::string dir = ".", commit = "unknown", command, only;
   int reps = 3, reference_elements = 0;
-  std::vector<int> elements = {64, 128, 256, 512, 1024}, large;
+  std::vector<int> elements = {64, 128, 256, 512}, large = {1024};
   double l_b = 1.8;
   for (int i = 0; i < argc; ++i) command += (i ? " " : "") + std::string(argv[i]);
   for (int i = 1; i < argc; ++i) {
@@ -166,6 +167,7 @@ int main(int argc, char** argv) {
     else if (a == "--reference") reference_elements = std::atoi(value().c_str());
     else if (a == "--l-bending") l_b = std::atof(value().c_str());
     else if (a == "--commit") commit = value();
+    else if (a == "--only") only = value();
     else return usage(("unknown argument " + a).c_str());
   }
   if (elements.empty()) return usage("no --elements");
@@ -173,9 +175,9 @@ int main(int argc, char** argv) {
     if (n < 16 || n % 16) return usage("element counts must be multiples of 16 (the scene's supports sit at n/16 steps)");
   for (int n : large)
     if (n < 16 || n % 16) return usage("element counts must be multiples of 16 (the scene's supports sit at n/16 steps)");
-  if (reference_elements == 0)
-    reference_elements = std::max(*std::max_element(elements.begin(), elements.end()),
-                                  large.empty() ? 0 : *std::max_element(large.begin(), large.end()));
+  if (reference_elements == 0)  // twice the finest resolution of the table
+    reference_elements = 2 * std::max(*std::max_element(elements.begin(), elements.end()),
+                                      large.empty() ? 0 : *std::max_element(large.begin(), large.end()));
   if (const std::string failed = price_list::self_check(); !failed.empty()) {
     std::fprintf(stderr, "bench_price_list: self check failed: %s\n", failed.c_str());
     return 1;
@@ -191,10 +193,13 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "bench_price_list: the reference run reached no contact or not l = %g\n", l_b);
     return 1;
   }
+  auto chosen = [&](const Setting& s) { return only.empty() || (s.method + " " + s.label).find(only) != std::string::npos; };
   for (int n : elements)
-    for (const Setting& s : grid()) rows.push_back(measure(s, n, reps, l_b));
+    for (const Setting& s : grid())
+      if (chosen(s)) rows.push_back(measure(s, n, reps, l_b));
   for (int n : large)
-    for (const Setting& s : large_grid()) rows.push_back(measure(s, n, 1, l_b));
+    for (const Setting& s : large_grid())
+      if (chosen(s)) rows.push_back(measure(s, n, reps, l_b));
 
   const double EI = 1.0e9 * M_PI * std::pow(growth::kRadius, 4) / 4, R_f = 0.0095001;
   std::string csv =
