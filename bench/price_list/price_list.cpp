@@ -193,7 +193,13 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "bench_price_list: the reference run reached no contact or not l = %g\n", l_b);
     return 1;
   }
-  auto chosen = [&](const Setting& s) { return only.empty() || (s.method + " " + s.label).find(only) != std::string::npos; };
+  auto chosen = [&](const Setting& s) {  // --only: '|'-separated parts of "method label"
+    if (only.empty()) return true;
+    std::stringstream parts(only);
+    for (std::string part; std::getline(parts, part, '|');)
+      if (!part.empty() && (s.method + " " + s.label).find(part) != std::string::npos) return true;
+    return false;
+  };
   for (int n : elements)
     for (const Setting& s : grid())
       if (chosen(s)) rows.push_back(measure(s, n, reps, l_b));
