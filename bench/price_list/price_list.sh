@@ -13,6 +13,7 @@ quick=
 if [ "${1:-}" = "--quick" ]; then quick=--quick; shift; fi
 out=${1:-$root/out/price_list${quick:+_quick}}
 [ $# -gt 0 ] && shift
+[ -f "$build/build.ninja" ] || { echo "price_list.sh: no configured build in $build (cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DTENDRIL_BUILD_BENCH=ON)" >&2; exit 2; }
 ninja -C "$build" -j2 bench_price_list >/dev/null
 commit=$(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo unknown)
 if ! git -C "$root" diff --quiet HEAD -- 2>/dev/null; then commit="$commit+changes"; fi
