@@ -17,7 +17,8 @@ parameters:
   l_end: 3             # final length over initial length, l = L(t) / L(0)
   lambda: 1            # growth rate (1/s): l = exp(lambda t); slow against the ring's modes (~7e3 rad/s)
   seed: 1              # realization: seed of the random initial deflection
-  resolution: 64       # elements of the filament (their length grows with l)
+  resolution: 128      # elements of the filament (their length grows with l); bench/price_list:
+                       # l* within 7.6e-4 and U_b within 4.5e-4 at 128, 3.7e-3 at 64, for 2.1x the time
   zeta: 0.05           # damping ratio of the ring's lowest (m = 2) mode: small, subcritical
   # The paper's materials: 2r = 1 mm, E_f = 1 GPa, rho_f = 1 g/cm^3, nu_f = 1/3.
   r: 0.0005            # m
