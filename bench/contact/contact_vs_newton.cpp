@@ -1,8 +1,10 @@
 // The cost of contact against one Newton iteration of the same model, at the paper's size: a
-// 4096-element ring filament (r = 0.5 mm) wound on a sphere just inside a level-5 sheet
-// (20480 triangles, R = 10 mm, h = 0.5 mm; sigma = 20, gamma = 400, epsilon = 1e4), pressing on
-// it and crossing itself. Times per repetition (median of --reps):
-//   search   begin_step: the candidate search (BVH refit or build, pair query)
+// ring filament (r = 0.5 mm, E_f = 1 GPa) packed as one closed double spiral over the whole
+// inside of a Loop sheet (R = 10 mm, h = 0.5 mm, E_s = 1e5 Pa; sigma = 20, gamma = 400,
+// epsilon = 1e4; level 5: 20480 triangles), each coil overlapping its neighbours and the sheet
+// by --overlap r (spiral_packing.hpp). Times per repetition (median of --reps):
+//   search   System::begin_step: the candidate search (BVH refit, pair query) and the
+//            candidates' lagged data
 //   narrow   the hertz_coulomb contribution's evaluate with tangent (narrow phase, Hertz, blocks)
 //   assembly System::evaluate(true) of the whole model (includes narrow)
 //   factor   System::factorize of the effective tangent newmark factorizes, K + M / (beta dt^2)
@@ -10,19 +12,25 @@
 //            --dt 0: the static tangent K), with the solver the model picks
 //   solve    System::solve
 // Times are process CPU time. ratio = (search + narrow) / (assembly + factor + solve). Writes a CSV (--out).
-//   bench_contact_vs_newton [--reps 5] [--level 5] [--elements 4096] [--dt 1e-5] [--out contact_vs_newton.csv]
+//   bench_contact_vs_newton [--reps 5] [--level 5] [--elements 4000] [--overlap 0.01] [--dt 1e-5]
+//                           [--pairs "filament-sheet, ..."] [--diagnose 1] [--ldlt 0] [--out contact_vs_newton.csv]
+//   --diagnose 1: the lowest eigenvalue of every contact pair's block against the nodes' inertia;
+//   --ldlt 0: no LDL^T when Cholesky fails (that factorization is then not timed).
+#include <sys/resource.h>
+
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
-#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include <Eigen/Dense>
+
+#include "tendril/contact_geometry.hpp"
 #include "tendril/format.hpp"
 #include "tendril/output.hpp"
 #include "tendril/plugin_loader.hpp"
@@ -32,8 +40,11 @@
 #include "tendril/timers.hpp"
 
 #include "inertia.hpp"
+#include "spiral_packing.hpp"
 
 namespace {
+
+constexpr double R = 0.010, r = 0.0005, h = 0.0005;
 
 // Process CPU time (all threads, BLAS included): the machine is shared, wall time is not ours.
 double now() {
@@ -47,29 +58,76 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-// A closed curve of n windings about z on the sphere of radius a, its latitude swinging by
-// +-0.6 rad m times per turn of the parameter: a band of coils that cross each other.
-std::string wound_ring(int elements, double a, int windings) {
+double peak_rss_gb() {
+  rusage u;
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_maxrss) / (1024.0 * 1024.0);
+}
+
+std::string sheet_body(double R_mesh, int level) {
+  const std::string Rm = tendril::format_double(R_mesh);
+  return R"(
+  - name: sheet
+    element: loop_shell
+    mesh: {generator: icosphere, radius: )" + Rm + R"(, level: )" + std::to_string(level) + R"(}
+    material: {E: 1.0e5, nu: 0.3333333333333333, density: 1000}
+    thickness: 0.0005
+    boundary:
+      - {near: [0, 0, )" + Rm + R"(], fix: all}
+      - {near: [0, 0, -)" + Rm + R"(], fix: all}
+      - {near: [)" + Rm + R"(, 0, 0], fix: [uy]}
+)";
+}
+
+std::string node_list(const std::vector<bench::Vec>& p) {
   std::ostringstream s;
   s << "[";
-  for (int i = 0; i < elements; ++i) {
-    const double u = 2 * M_PI * i / elements;
-    const double lat = 0.6 * std::sin(7 * u), lon = windings * u;
-    if (i) s << ", ";
-    s << "[" << tendril::format_double(a * std::cos(lat) * std::cos(lon)) << ", "
-      << tendril::format_double(a * std::cos(lat) * std::sin(lon)) << ", " << tendril::format_double(a * std::sin(lat))
-      << "]";
-  }
+  for (std::size_t i = 0; i < p.size(); ++i)
+    s << (i ? ", " : "") << "[" << tendril::format_double(p[i][0]) << ", " << tendril::format_double(p[i][1]) << ", "
+      << tendril::format_double(p[i][2]) << "]";
   s << "]";
   return s.str();
 }
 
-std::string cells(int elements) {
+std::string ring_cells(int elements) {
   std::ostringstream s;
   s << "[";
   for (int i = 0; i < elements; ++i) s << (i ? ", " : "") << "[" << i << ", " << (i + 1) % elements << "]";
   s << "]";
   return s.str();
+}
+
+// The sheet's contact surface (triangles on the limit points of its control nodes) in the
+// reference configuration, from a model of the sheet alone.
+void sheet_surface(const std::string& sheet_yaml, tendril::PluginLoader& loader, std::vector<bench::Vec>& vertices,
+                   std::vector<std::array<int, 3>>& triangles) {
+  tendril::Model m = tendril::build_model_text("bodies:" + sheet_yaml, "sheet alone", loader);
+  const auto& b = m.bodies()[0];
+  tendril::ContactGeometry g({tendril::BodyRef{b.name, b.first_node, b.num_nodes, b.element.get()}});
+  g.refresh(m.view());
+  for (int v = 0; v < g.num_vertices(); ++v) {
+    const double* x = g.vertex_position(v);
+    vertices.push_back({x[0], x[1], x[2]});
+  }
+  for (const auto& t : g.triangles()) triangles.push_back({t.v0, t.v1, t.v2});
+}
+
+// Which body, node and DOF an equation belongs to, for a failed factorization.
+std::string describe_equation(const tendril::Model& m, int eq) {
+  if (eq < 0 || eq >= m.num_equations()) return "equation " + std::to_string(eq) + " (unknown)";
+  const int dof = m.equation_dof(eq), node = m.dof_node(dof);
+  std::string body = "?";
+  int local = node;
+  for (const auto& b : m.bodies())
+    if (node >= b.first_node && node < b.first_node + b.num_nodes) body = b.name, local = node - b.first_node;
+  return "equation " + std::to_string(eq) + ": body " + body + ", node " + std::to_string(local) + ", dof " +
+         std::to_string(dof - m.node_first_dof(node));
+}
+
+double diagonal(const tendril::SparseMatrix& S, int j) {
+  for (int p = S.col_ptr[j]; p < S.col_ptr[j + 1]; ++p)
+    if (S.row[p] == j) return S.value[p];
+  return 0.0;
 }
 
 struct NullSink : tendril::LocalSink {
@@ -81,59 +139,107 @@ struct NullSink : tendril::LocalSink {
   void add_energy(int, double v) override { sum += v; }
 };
 
+// The contact's tangent pair by pair: the lowest eigenvalue of each pair's block (its
+// translations; rotations carry no contact stiffness without friction), to find which pairs
+// make the tangent indefinite.
+struct PairSpectrumSink : tendril::LocalSink {
+  const tendril::CouplingList& groups;
+  const tendril::StateView& state;
+  std::vector<double> lowest;  // per group
+  PairSpectrumSink(const tendril::CouplingList& g, const tendril::StateView& s) : groups(g), state(s) {
+    request_.tangent = true;
+    lowest.assign(std::size_t(g.size()), 0.0);
+  }
+  void add(int g, const double*, const double* K) override {
+    if (!K) return;
+    int m = 0;
+    std::vector<int> translations;
+    for (int k = 0; k < groups.group_size(g); ++k) {
+      const int dofs = state.dofs(groups.group(g)[k]);
+      for (int i = 0; i < 3; ++i) translations.push_back(m + i);
+      m += dofs;
+    }
+    const int n = int(translations.size());
+    Eigen::MatrixXd A(n, n);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) A(i, j) = K[std::size_t(translations[i]) * m + translations[j]];
+    lowest[g] = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(A, Eigen::EigenvaluesOnly).eigenvalues()(0);
+  }
+  void add_energy(int, double) override {}
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  int reps = 5, level = 5, elements = 4096;
-  double dt = 1e-5;
-  std::string out = "contact_vs_newton.csv";
+  int reps = 5, level = 5, elements = 4000;
+  bool diagnose = false, fallback = true;
+  double dt = 1e-5, overlap = 0.01;
+  std::string out = "contact_vs_newton.csv", pairs = "filament-filament, filament-sheet, sheet-sheet";
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--reps")) reps = std::atoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--level")) level = std::atoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--elements")) elements = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--overlap")) overlap = std::atof(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--dt")) dt = std::atof(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--out")) out = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--pairs")) pairs = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--diagnose")) diagnose = std::atoi(argv[i + 1]) != 0;
+    else if (!std::strcmp(argv[i], "--ldlt")) fallback = std::atoi(argv[i + 1]) != 0;
+    else {
+      std::fprintf(stderr, "unknown option %s\n", argv[i]);
+      return 2;
+    }
   }
-  const double R = 0.010, r = 0.0005, h = 0.0005;
+  const double t_start = now();
+  // Meshed so that the Loop limit surface has about radius R.
   const double R_mesh = R / (1 - 0.0231 * std::pow(4.0, 2 - level));
-  // Centre line 0.9 r inside the sheet's inner surface: every coil presses on the sheet by 0.1 r.
-  const double a = R - h / 2 - 0.9 * r;
+  const std::string sheet_yaml = sheet_body(R_mesh, level);
+  tendril::Registry reg;
+  tendril::PluginLoader loader(reg);
+
+  // The packing: coils (2 - overlap) r apart on the sphere of the centre line, each node
+  // r + h/2 - overlap r below the sheet's middle surface (its limit-point triangles).
+  std::vector<bench::Vec> sheet_vertices;
+  std::vector<std::array<int, 3>> sheet_triangles;
+  sheet_surface(sheet_yaml, loader, sheet_vertices, sheet_triangles);
+  const double clearance = r + h / 2 - overlap * r;
+  const double a = R - clearance, spacing = (2 - overlap) * r;
+  double length = 0;
+  const auto directions = bench::double_spiral(elements, a, spacing, length);
+  const auto nodes = bench::place_below_surface(directions, sheet_vertices, sheet_triangles, clearance);
+  std::printf("ring: %d elements of %.4g mm, length %.4g m (l = L / (2 pi a) = %.3g), coil spacing %.4g r, "
+              "sheet clearance r + h/2 - %.3g r\n",
+              elements, 1e3 * length / elements, length, length / (2 * M_PI * a), spacing / r, overlap);
+
   const std::string scene = R"(
 bodies:
   - name: filament
     element: reissner_beam
     material: {E: 1.0e9, nu: 0.3333333333333333, rho: 1000}
     section: {r: 0.0005}
-    mesh: {generator: explicit, nodes: )" + wound_ring(elements, a, 9) + R"(, cells: )" + cells(elements) + R"(}
+    mesh: {generator: explicit, nodes: )" + node_list(nodes) + R"(, cells: )" + ring_cells(elements) + R"(}
     boundary:
-      - {nodes: [0], fix: all}
-  - name: sheet
-    element: loop_shell
-    mesh: {generator: icosphere, radius: )" + tendril::format_double(R_mesh) + R"(, level: )" + std::to_string(level) + R"(}
-    material: {E: 1.0e5, nu: 0.3333333333333333, density: 1000}
-    thickness: 0.0005
-    boundary:
-      - {near: [0, 0, )" + tendril::format_double(R_mesh) + R"(], fix: all}
-      - {near: [0, 0, )" + tendril::format_double(-R_mesh) + R"(], fix: all}
-      - {near: [)" + tendril::format_double(R_mesh) + R"(, 0, 0], fix: [uy]}
+      - {nodes: [0], fix: all})" + sheet_yaml + R"(
 interactions:
   - type: hertz_coulomb
     bodies: [filament, sheet]
+    pairs: [)" + pairs + R"(]
     material: {E: [1.0e9, 1.0e5], nu: [0.3333333333333333]}
 integrator: {type: static, method: load, steps: 1}
 )";
-  tendril::Registry reg;
-  tendril::PluginLoader loader(reg);
   tendril::SceneOptions opt;
   opt.output_dir = "contact_vs_newton_out";
   auto s = tendril::load_scene_text(scene, "packed ring in sheet", opt, loader);
   tendril::Timers timers;
   tendril::System sys(s->model, timers);
   auto* contact = s->model.interactions()[0].model.get();
+  std::printf("equations %d, set-up %.3g s CPU\n", sys.num_equations(), now() - t_start);
   std::vector<double> t_search, t_narrow, t_asm, t_fact, t_solve;
   std::vector<double> x(size_t(sys.num_equations()));
   tendril::dynamics::Inertia inertia;
-  int active = 0;
+  double active[3] = {0, 0, 0}, deepest[3] = {0, 0, 0};
+  tendril::ContactRecord deepest_record[3];
+  bool failed = false;
   for (int k = 0; k < reps + 1; ++k) {  // the first repetition builds trees and the pattern: not counted
     double t0 = now();
     sys.begin_step();
@@ -145,31 +251,88 @@ integrator: {type: static, method: load, steps: 1}
     t0 = now();
     sys.evaluate(true);
     const double assembly = now() - t0;
-    t0 = now();
     tendril::SparseMatrix S = sys.tangent();
     if (dt > 0) {  // newmark's effective tangent (the inertia part of its linearization)
       inertia.assemble(sys);
       inertia.add_translational(S, 4 / (dt * dt));
       inertia.add_rotational(S, s->model, 4 / (dt * dt));
     }
+    t0 = now();
     auto fr = sys.factorize(S);
-    if (!fr.ok && sys.solver().kind() == tendril::Factorization::Cholesky) {
+    if (!fr.ok && fallback && sys.solver().kind() == tendril::Factorization::Cholesky) {
       // As the integrators do when the tangent is not positive definite.
-      std::printf("tangent not positive definite: LDL^T\n");
+      std::printf("Cholesky failed (%s; %s, diagonal %.4g): LDL^T\n", fr.message.c_str(),
+                  describe_equation(s->model, fr.failed_column).c_str(),
+                  fr.failed_column >= 0 ? diagonal(S, fr.failed_column) : 0.0);
       sys.solver().set_kind(tendril::Factorization::LDLT);
       t0 = now();
       fr = sys.factorize(S);
+      if (fr.ok) std::printf("LDL^T: %d negative pivots\n", fr.negative_pivots);
     }
     const double factor = now() - t0;
     const auto b = sys.residual();
     t0 = now();
     if (fr.ok) sys.solve(b, x);
     const double solve = now() - t0;
+    if (k == 0) {
+      for (const auto& c : contact->contacts(s->model.view()))
+        if (c.kind >= 0 && c.kind < 3) {
+          active[c.kind] += 1;
+          if (c.gap < deepest[c.kind]) deepest[c.kind] = c.gap, deepest_record[c.kind] = c;
+        }
+      for (int t = 0; t < 2; ++t) {
+        const auto& c = deepest_record[t];
+        const double* p = c.point;
+        std::printf("  deepest %s: primitives %d and %d, at polar angle %.3g rad\n", t ? "filament-sheet" : "filament-filament",
+                    c.primitive_a, c.primitive_b, std::atan2(std::hypot(p[0], p[1]), p[2]));
+      }
+      std::printf("active contacts: filament-filament %g (deepest overlap %.3g r), filament-sheet %g (%.3g r), "
+                  "sheet-sheet %g\n",
+                  active[0], -deepest[0] / r, active[1], -deepest[1] / r, active[2]);
+      if (diagnose) {
+        const auto view = s->model.view();
+        PairSpectrumSink spectrum(contact->couplings(), view);
+        contact->evaluate(view, spectrum);
+        const auto& groups = contact->couplings();
+        int negative = 0, worst = -1;
+        for (int g = 0; g < groups.size(); ++g)
+          if (spectrum.lowest[g] < 0) {
+            ++negative;
+            if (worst < 0 || spectrum.lowest[g] < spectrum.lowest[worst]) worst = g;
+          }
+        // The lumped translational inertia of a filament node in the effective tangent.
+        const double m_node = 1000 * M_PI * r * r * length / elements;
+        std::printf("pair blocks with a negative eigenvalue: %d of %d; filament node inertia m 4/dt^2 = %.3g N/m\n",
+                    negative, groups.size(), dt > 0 ? m_node * 4 / (dt * dt) : 0.0);
+        if (worst >= 0) {
+          std::printf("  lowest %.4g N/m, pair of nodes", spectrum.lowest[worst]);
+          for (int k = 0; k < groups.group_size(worst); ++k) std::printf(" %d", groups.group(worst)[k]);
+          const double* p = view.x + 3 * std::size_t(groups.group(worst)[0]);
+          std::printf(" (polar angle %.3g rad)\n", std::atan2(std::hypot(p[0], p[1]), p[2]));
+        }
+        // Histogram of the negative eigenvalues against the node inertia.
+        const double bounds[] = {1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8};
+        for (double bnd : bounds) {
+          int c = 0;
+          for (int g = 0; g < groups.size(); ++g) c += spectrum.lowest[g] < -bnd;
+          std::printf("  below -%g N/m: %d\n", bnd, c);
+        }
+      }
+      double dx = 0;
+      for (double v : x) dx = std::max(dx, std::abs(v));
+      std::printf("first Newton correction: max |dx| %.3g (m or rad)\n", dx);
+    }
     sys.reject_step();
-    if (!fr.ok) std::fprintf(stderr, "factorization failed: %s\n", fr.message.c_str());
-    active = int(contact->quantities(s->model.view()).size());
-    for (const auto& [name, v] : contact->quantities(s->model.view()))
-      if (name.rfind("contacts_", 0) == 0 && k == 0) std::printf("%s %g\n", name.c_str(), v);
+    if (!fr.ok) {
+      std::fprintf(stderr, "factorization failed: %s (%s, diagonal %.4g)\n", fr.message.c_str(),
+                   describe_equation(s->model, fr.failed_column).c_str(),
+                   fr.failed_column >= 0 ? diagonal(S, fr.failed_column) : 0.0);
+      failed = true;
+    }
+    std::printf("rep %d: search %.4g s, narrow %.4g s, assembly %.4g s, factorization %.4g s, solve %.4g s, "
+                "peak memory %.3g GB\n",
+                k, search, narrow, assembly, factor, solve, peak_rss_gb());
+    std::fflush(stdout);
     if (k == 0) continue;
     t_search.push_back(search);
     t_narrow.push_back(narrow);
@@ -177,15 +340,17 @@ integrator: {type: static, method: load, steps: 1}
     t_fact.push_back(factor);
     t_solve.push_back(solve);
   }
-  (void)active;
+  if (reps == 0) return failed ? 1 : 0;  // the packing's numbers only
   std::ostringstream csv;
-  csv << "rep,search_s,narrow_s,assembly_s,factorization_s,solve_s,ratio\n";
+  csv << "level,elements,equations,contacts_ff,contacts_fs,deepest_ff_r,deepest_fs_r,rep,search_s,narrow_s,"
+         "assembly_s,factorization_s,solve_s,ratio\n";
   std::vector<double> ratios;
   for (int k = 0; k < reps; ++k) {
     const double ratio = (t_search[k] + t_narrow[k]) / (t_asm[k] + t_fact[k] + t_solve[k]);
     ratios.push_back(ratio);
-    csv << k << "," << t_search[k] << "," << t_narrow[k] << "," << t_asm[k] << "," << t_fact[k] << "," << t_solve[k]
-        << "," << ratio << "\n";
+    csv << level << "," << elements << "," << sys.num_equations() << "," << active[0] << "," << active[1] << ","
+        << -deepest[0] / r << "," << -deepest[1] / r << "," << k << "," << t_search[k] << "," << t_narrow[k] << ","
+        << t_asm[k] << "," << t_fact[k] << "," << t_solve[k] << "," << ratio << "\n";
   }
   tendril::write_file_atomic(out, csv.str());
   std::printf("equations %d, dt %g (0: static tangent), factorization %s, solver %s\n", sys.num_equations(), dt,
@@ -193,6 +358,8 @@ integrator: {type: static, method: load, steps: 1}
               tendril::LinearSolver::backend_description().c_str());
   std::printf("median: search %.4g s, narrow %.4g s, assembly %.4g s, factorization %.4g s, solve %.4g s\n",
               median(t_search), median(t_narrow), median(t_asm), median(t_fact), median(t_solve));
-  std::printf("median ratio (search + narrow) / (assembly + factorization + solve) = %.4g\n", median(ratios));
-  return 0;
+  std::printf("median ratio (search + narrow) / (assembly + factorization + solve) = %.4g%s\n", median(ratios),
+              failed ? " (factorization failed: not valid)" : "");
+  std::printf("peak memory %.3g GB\n", peak_rss_gb());
+  return failed ? 1 : 0;
 }
