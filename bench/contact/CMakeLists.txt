@@ -6,5 +6,5 @@ target_link_libraries(bench_contact_search PRIVATE hertz_coulomb_impl Eigen3::Ei
 
 # Search + narrow phase against one Newton iteration (assembly, factorization, solve) of the same
 # model at the paper's size (loads the plugins from the build tree).
-add_executable(bench_contact_vs_newton contact_vs_newton.cpp spiral_packing.cpp)
-target_link_libraries(bench_contact_vs_newton PRIVATE tendril_core tendril_dynamics_common Eigen3::Eigen)
+add_executable(bench_contact_vs_newton contact_vs_newton.cpp spiral_packing.cpp refit_query.cpp)
+target_link_libraries(bench_contact_vs_newton PRIVATE tendril_core tendril_dynamics_common hertz_coulomb_impl Eigen3::Eigen)

@@ -40,6 +40,7 @@
 #include "tendril/timers.hpp"
 
 #include "inertia.hpp"
+#include "refit_query.hpp"
 #include "spiral_packing.hpp"
 
 namespace {
@@ -240,6 +241,7 @@ integrator: {type: static, method: load, steps: 1}
   double active[3] = {0, 0, 0}, deepest[3] = {0, 0, 0};
   tendril::ContactRecord deepest_record[3];
   bool failed = false;
+  bench::RefitQuery bare;
   for (int k = 0; k < reps + 1; ++k) {  // the first repetition builds trees and the pattern: not counted
     double t0 = now();
     sys.begin_step();
@@ -318,6 +320,17 @@ integrator: {type: static, method: load, steps: 1}
           std::printf("  below -%g N/m: %d\n", bnd, c);
         }
       }
+      {
+        // The bare search (boxes, refit, queries) on the same primitives, outside the interaction.
+        std::vector<tendril::BodyRef> refs;
+        for (const auto& b : s->model.bodies()) refs.push_back({b.name, b.first_node, b.num_nodes, b.element.get()});
+        tendril::ContactGeometry geometry(refs);
+        geometry.refresh(s->model.view());
+        bare = bench::time_refit_query(geometry, std::max(reps, 1));
+        std::printf("refit + query alone: %.4g s (median of %d); candidates filament-filament %zu, filament-sheet %zu, "
+                    "sheet-sheet %zu (the interaction's: %d)\n",
+                    bare.seconds, std::max(reps, 1), bare.ff, bare.fs, bare.ss, contact->couplings().size());
+      }
       double dx = 0;
       for (double v : x) dx = std::max(dx, std::abs(v));
       std::printf("first Newton correction: max |dx| %.3g (m or rad)\n", dx);
@@ -342,14 +355,15 @@ integrator: {type: static, method: load, steps: 1}
   }
   if (reps == 0) return failed ? 1 : 0;  // the packing's numbers only
   std::ostringstream csv;
-  csv << "level,elements,equations,contacts_ff,contacts_fs,deepest_ff_r,deepest_fs_r,rep,search_s,narrow_s,"
-         "assembly_s,factorization_s,solve_s,ratio\n";
+  csv << "level,elements,equations,overlap_r,candidates,contacts_ff,contacts_fs,deepest_ff_r,deepest_fs_r,refit_query_s,rep,"
+         "search_s,narrow_s,assembly_s,factorization_s,solve_s,ratio\n";
   std::vector<double> ratios;
   for (int k = 0; k < reps; ++k) {
     const double ratio = (t_search[k] + t_narrow[k]) / (t_asm[k] + t_fact[k] + t_solve[k]);
     ratios.push_back(ratio);
-    csv << level << "," << elements << "," << sys.num_equations() << "," << active[0] << "," << active[1] << ","
-        << -deepest[0] / r << "," << -deepest[1] / r << "," << k << "," << t_search[k] << "," << t_narrow[k] << ","
+    csv << level << "," << elements << "," << sys.num_equations() << "," << overlap << "," << contact->couplings().size()
+        << "," << active[0] << "," << active[1] << "," << -deepest[0] / r << "," << -deepest[1] / r << ","
+        << bare.seconds << "," << k << "," << t_search[k] << "," << t_narrow[k] << ","
         << t_asm[k] << "," << t_fact[k] << "," << t_solve[k] << "," << ratio << "\n";
   }
   tendril::write_file_atomic(out, csv.str());
@@ -360,6 +374,9 @@ integrator: {type: static, method: load, steps: 1}
               median(t_search), median(t_narrow), median(t_asm), median(t_fact), median(t_solve));
   std::printf("median ratio (search + narrow) / (assembly + factorization + solve) = %.4g%s\n", median(ratios),
               failed ? " (factorization failed: not valid)" : "");
+  std::vector<double> bare_ratios;
+  for (int k = 0; k < reps; ++k) bare_ratios.push_back((bare.seconds + t_narrow[k]) / (t_asm[k] + t_fact[k] + t_solve[k]));
+  std::printf("with the bare refit + query as the search: ratio %.4g\n", median(bare_ratios));
   std::printf("peak memory %.3g GB\n", peak_rss_gb());
   return failed ? 1 : 0;
 }
