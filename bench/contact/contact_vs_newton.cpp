@@ -234,7 +234,8 @@ integrator: {type: static, method: load, steps: 1}
   tendril::Timers timers;
   tendril::System sys(s->model, timers);
   auto* contact = s->model.interactions()[0].model.get();
-  std::printf("equations %d, set-up %.3g s CPU\n", sys.num_equations(), now() - t_start);
+  std::printf("equations %d, set-up %.3g s CPU, peak memory %.3g GB\n", sys.num_equations(), now() - t_start,
+              peak_rss_gb());
   std::vector<double> t_search, t_narrow, t_asm, t_fact, t_solve;
   std::vector<double> x(size_t(sys.num_equations()));
   tendril::dynamics::Inertia inertia;
@@ -246,6 +247,7 @@ integrator: {type: static, method: load, steps: 1}
     double t0 = now();
     sys.begin_step();
     const double search = now() - t0;
+    if (k == 0) std::printf("peak memory after the first search (and the pattern): %.3g GB\n", peak_rss_gb());
     NullSink sink(true);
     t0 = now();
     contact->evaluate(s->model.view(), sink);
@@ -277,9 +279,11 @@ integrator: {type: static, method: load, steps: 1}
     if (fr.ok) sys.solve(b, x);
     const double solve = now() - t0;
     if (k == 0) {
+      std::vector<double> force[3];
       for (const auto& c : contact->contacts(s->model.view()))
         if (c.kind >= 0 && c.kind < 3) {
           active[c.kind] += 1;
+          force[c.kind].push_back(c.normal_force);
           if (c.gap < deepest[c.kind]) deepest[c.kind] = c.gap, deepest_record[c.kind] = c;
         }
       for (int t = 0; t < 2; ++t) {
@@ -291,6 +295,9 @@ integrator: {type: static, method: load, steps: 1}
       std::printf("active contacts: filament-filament %g (deepest overlap %.3g r), filament-sheet %g (%.3g r), "
                   "sheet-sheet %g\n",
                   active[0], -deepest[0] / r, active[1], -deepest[1] / r, active[2]);
+      if (!force[0].empty() && !force[1].empty())
+        std::printf("  median normal force: filament-filament %.3g N, filament-sheet %.3g N\n", median(force[0]),
+                    median(force[1]));
       if (diagnose) {
         const auto view = s->model.view();
         PairSpectrumSink spectrum(contact->couplings(), view);
