@@ -8,3 +8,5 @@ target_link_libraries(bench_contact_search PRIVATE hertz_coulomb_impl Eigen3::Ei
 # model at the paper's size (loads the plugins from the build tree).
 add_executable(bench_contact_vs_newton contact_vs_newton.cpp spiral_packing.cpp refit_query.cpp)
 target_link_libraries(bench_contact_vs_newton PRIVATE tendril_core tendril_dynamics_common hertz_coulomb_impl Eigen3::Eigen)
+# It loads these plugins at run time: build them with it.
+add_dependencies(bench_contact_vs_newton tendril_reissner_beam tendril_loop_shell tendril_hertz_coulomb tendril_static)
