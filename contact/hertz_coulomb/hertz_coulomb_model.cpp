@@ -44,6 +44,7 @@ HertzCoulomb::HertzCoulomb(const InteractionArgs& a) : bodies_(a.bodies), geomet
   check_steps_ = p.boolean("admissibility.check");
   step_rule_.max_penetration = p.real("admissibility.max_penetration");
   step_rule_.tunnelling = p.boolean("admissibility.tunnelling");
+  step_rule_.max_deepening = p.real("admissibility.max_deepening");
 
   selection_ = pair_selection(p);
   if (p.has("skin")) skin_ = p.real("skin");

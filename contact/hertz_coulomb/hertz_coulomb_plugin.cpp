@@ -29,6 +29,7 @@ void register_types(tendril::Registry& r) {
   s.integer("self_exclusion.rings", "sheet triangles sharing a vertex (1) or within two rings (2) never collide").defaults(std::int64_t{1});
   s.boolean("admissibility.check", "refuse (reject and shrink) steps in which a contact penetrates too deep or a primitive passes through another").defaults(true);
   s.real("admissibility.max_penetration", "-", "largest overlap a step may reach, as a fraction of min(r, h) of the pair").greater_than(0).less_than(1).defaults(0.5);
+  s.real("admissibility.max_deepening", "-", "how far a step may deepen a contact beyond max_penetration, as a fraction of min(r, h) (0: never beyond it)").at_least(0).defaults(0.05);
   s.boolean("admissibility.tunnelling", "also refuse steps in which a pair comes that deep in between (swept test: no passing through)").defaults(true);
   r.add_interaction("hertz_coulomb",
                     "Hertz–Kelvin–Voigt normal force and Coulomb stick–slip friction between filaments and sheets", s,

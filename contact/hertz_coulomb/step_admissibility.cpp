@@ -28,15 +28,18 @@ std::string number(double v) {
 std::optional<std::string> pair_inadmissible(PairType type, const Vec3* x0, const Vec3* x1, double offset, double min_size,
                                              const StepRule& rule) {
   const CcdPair pair = ccd_pair(type);
-  const double allowed = rule.max_penetration * min_size;
+  const double allowed = rule.max_penetration * min_size, deepening = rule.max_deepening * min_size;
   const double d0 = pair_distance(pair, x0), d1 = pair_distance(pair, x1);
   const double delta0 = offset - d0, delta1 = offset - d1;
-  if (delta1 > std::max(allowed, delta0))
-    return "overlap " + number(delta1) + " exceeds " + (delta0 > allowed ? "the step's starting overlap " + number(delta0)
-                                                                           : number(rule.max_penetration) + " min(r, h) = " + number(allowed));
+  const double deepest = std::max(allowed, delta0 + deepening);
+  if (delta1 > deepest)
+    return "overlap " + number(delta1) + " exceeds " +
+           (delta0 + deepening > allowed ? "the step's starting overlap " + number(delta0) + " + " +
+                                               number(rule.max_deepening) + " min(r, h)"
+                                         : number(rule.max_penetration) + " min(r, h) = " + number(allowed));
   if (!rule.tunnelling) return std::nullopt;
   // Deeper than allowed at the start: the distance may not halve within the step.
-  const double threshold = delta0 < allowed ? offset - allowed : 0.5 * d0;
+  const double threshold = delta0 < allowed ? offset - deepest : 0.5 * d0;
   if (!(threshold > 0)) return std::nullopt;  // centre lines or middle surfaces already meet: no direction to tell
   if (const auto t = first_approach(pair, x0, x1, threshold))
     return "the primitives come to distance " + number(threshold) + " (overlap " + number(offset - threshold) +

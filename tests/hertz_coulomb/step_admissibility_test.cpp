@@ -61,11 +61,29 @@ TEST(StepAdmissibility, AGlancingPassIsCaughtOnlyWhenItComesTooClose) {
 }
 
 TEST(StepAdmissibility, ADeepStartingOverlapMayOpenButNotDeepen) {
-  // Start at overlap 1.5 r (z = 0.5 r), far beyond the 0.5 r allowed.
+  // Start at overlap 1.5 r (z = 0.5 r), far beyond the 0.5 r allowed; a step may deepen it by
+  // 0.05 r at most (max_deepening).
   EXPECT_FALSE(verdict(0.5 * r, 0.9 * r));  // pushed apart
   EXPECT_FALSE(verdict(0.5 * r, 0.5 * r));  // held
-  EXPECT_TRUE(verdict(0.5 * r, 0.4 * r));   // deeper
+  EXPECT_TRUE(verdict(0.5 * r, 0.4 * r));   // 0.1 r deeper
   EXPECT_TRUE(verdict(0.5 * r, -0.5 * r));  // through
 }
 
 }  // namespace
+
+TEST(StepAdmissibility, BeyondTheAllowedOverlapAStepMayDeepenOnlyByMaxDeepening) {
+  // From overlap 0.49 r (z = 1.51 r), just inside the 0.5 r allowed: a step may end at most
+  // 0.05 r deeper, at 0.54 r (z = 1.46 r), however the overlap got there.
+  EXPECT_FALSE(verdict(1.51 * r, 1.47 * r));  // 0.53 r: a gradual deepening, as a soft contact under load
+  EXPECT_TRUE(verdict(1.51 * r, 1.45 * r));   // 0.55 r
+  // Step by step, each within 0.05 r, the overlap goes on deeper (no deadlock when the law's
+  // equilibrium lies beyond 0.5 r)...
+  for (double z = 1.51 * r; z > 1.0 * r; z -= 0.04 * r) EXPECT_FALSE(verdict(z, z - 0.04 * r)) << z / r;
+  // ...but a jump from far away to beyond the allowed overlap is refused, both by the end state
+  // and by the swept test.
+  EXPECT_TRUE(verdict(3 * r, 1.47 * r));
+  StepRule strict;
+  strict.max_deepening = 0;  // never beyond max_penetration
+  EXPECT_TRUE(verdict(1.51 * r, 1.49 * r, strict));
+  EXPECT_FALSE(verdict(1.51 * r, 1.50 * r + 1e-12, strict));
+}
