@@ -291,10 +291,17 @@ void HertzCoulomb::begin_step(const StateView& s, const StepContext& ctx) {
         c.vertices = {tris[i].v0, tris[i].v1, tris[i].v2, tris[j].v0, tris[j].v1, tris[j].v2};
         body_a = tris[i].body, body_b = tris[j].body;
       }
-      c.stencil = geometry_.stencil(c.vertices.data(), c.nv);
       PairLaw pl = law(type, body_a, body_b);
       Vec3 xv[max_pair_vertices], vv[max_pair_vertices];
       for (int k = 0; k < c.nv; ++k) xv[k] = x[c.vertices[k]], vv[k] = vel.empty() ? Vec3::Zero() : vel[c.vertices[k]];
+      // Boxes overlap for many pairs that are far apart (a capsule across a triangle's box): in a
+      // covered trial every vertex moves by at most half the skin per coordinate, so two
+      // primitives approach by at most sqrt(3) skin, and a pair farther apart than offset plus
+      // that cannot touch within the step. Dropped, it costs no coupling in the matrix pattern
+      // (at paper size 254,451 of 311,501 candidates were such filament-sheet boxes). Not after
+      // a swept search: then the trial may lie anywhere in the swept boxes.
+      if (!ctx.sweep_to && closest(type, xv).distance >= pl.offset + std::sqrt(3.0) * search_->skin()) continue;
+      c.stencil = geometry_.stencil(c.vertices.data(), c.nv);
       if (damping_.kind == Damping::Kind::restitution) {
         const int na = type == PairType::sheet_sheet ? 3 : 2;
         double ma = 0, mb = 0;
