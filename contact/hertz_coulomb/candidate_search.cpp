@@ -37,6 +37,25 @@ CandidateSearch::CandidateSearch(CapsuleSet capsules, SheetSet sheets, PairSelec
   if (capsules_.radius.size() != nc || capsules_.body.size() != nc || capsules_.s0.size() != nc ||
       capsules_.s1.size() != nc || sheets_.thickness.size() != nt || sheets_.body.size() != nt)
     throw std::invalid_argument("candidate search: per-primitive arrays of different lengths");
+  const bool need_capsules = selection_.capsule_capsule || selection_.capsule_sheet;
+  const bool need_sheets = selection_.sheet_sheet || selection_.capsule_sheet;
+  if (need_capsules)
+    for (const auto& c : capsules_.vertices)
+      for (int v : c) {
+        if (v >= int(capsule_point_used_.size())) capsule_point_used_.resize(v + 1, 0);
+        capsule_point_used_[v] = 1;
+      }
+  if (need_sheets)
+    for (const auto& t : sheets_.vertices)
+      for (int v : t) {
+        if (v >= int(sheet_point_used_.size())) sheet_point_used_.resize(v + 1, 0);
+        sheet_point_used_[v] = 1;
+      }
+}
+
+void CandidateSearch::set_skin(double skin) {
+  if (!(skin >= 0)) throw std::invalid_argument("candidate search: the skin must be >= 0");
+  skin_ = skin;
 }
 
 void CandidateSearch::set_exclusion(PairFilter capsules_excluded, PairFilter triangles_excluded) {
@@ -53,6 +72,17 @@ double CandidateSearch::looseness(const std::vector<Aabb>& boxes) {
 void CandidateSearch::boxes(const std::vector<Vec3>& cp, const std::vector<Vec3>& sp, const std::vector<Vec3>* scp,
                             const std::vector<Vec3>* ssp) {
   const std::size_t nc = capsules_.vertices.size(), nt = sheets_.vertices.size();
+  auto point_boxes = [](const std::vector<Vec3>& p, const std::vector<Vec3>* sweep, const std::vector<char>& used,
+                        std::vector<Aabb>& out) {
+    out.assign(used.size(), Aabb{});
+    for (std::size_t v = 0; v < used.size(); ++v) {
+      if (!used[v]) continue;
+      out[v].grow(p[v]);
+      if (sweep) out[v].grow((*sweep)[v]);
+    }
+  };
+  point_boxes(cp, scp, capsule_point_used_, capsule_point_box_);
+  point_boxes(sp, ssp, sheet_point_used_, sheet_point_box_);
   capsule_core_.assign(nc, Aabb{});
   capsule_boxes_.resize(nc);
   for (std::size_t i = 0; i < nc; ++i) {
@@ -124,13 +154,13 @@ void CandidateSearch::search(const std::vector<Vec3>& cp, const std::vector<Vec3
 }
 
 bool CandidateSearch::covers(const std::vector<Vec3>& cp, const std::vector<Vec3>& sp) const {
+  // Per point, not per primitive: within its primitive's core box a vertex could travel the
+  // primitive's length, and the far-candidate bound (sqrt(3) skin) would not hold.
   const double m = 0.5 * skin_;
-  for (std::size_t i = 0; i < capsule_core_.size(); ++i)
-    for (int v : capsules_.vertices[i])
-      if (!inside(capsule_core_[i], cp[v], m)) return false;
-  for (std::size_t i = 0; i < sheet_core_.size(); ++i)
-    for (int v : sheets_.vertices[i])
-      if (!inside(sheet_core_[i], sp[v], m)) return false;
+  for (std::size_t v = 0; v < capsule_point_box_.size(); ++v)
+    if (capsule_point_used_[v] && !inside(capsule_point_box_[v], cp[v], m)) return false;
+  for (std::size_t v = 0; v < sheet_point_box_.size(); ++v)
+    if (sheet_point_used_[v] && !inside(sheet_point_box_[v], sp[v], m)) return false;
   return true;
 }
 

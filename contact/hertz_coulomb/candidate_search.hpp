@@ -6,10 +6,11 @@
 //
 // Skin. A primitive's box is the box of its vertices (its core box), inflated by its contact
 // half-thickness plus half the skin. A trial state is covered as long as every vertex stays
-// within its primitive's core box inflated by half the skin: a primitive's surface then stays
-// inside its box, so two primitives whose boxes do not overlap cannot touch. When a step is
-// redone after a trial left the skin, the search is swept: the core boxes hold the vertices at
-// both the committed and the trial positions.
+// within half the skin (per coordinate) of where it was searched: a primitive's surface then
+// stays inside its box, so two primitives whose boxes do not overlap cannot touch, and two
+// primitives approach by at most sqrt(3) skin. When a step is redone after a trial left the
+// skin, the search is swept: each vertex's box holds it at both the committed and the trial
+// positions, and the core boxes hold those boxes.
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -68,6 +69,8 @@ class CandidateSearch {
   const SheetSet& sheets() const { return sheets_; }
   const PairSelection& selection() const { return selection_; }
   double skin() const { return skin_; }
+  // The skin of the next search (the caller may adapt it to the motion; >= 0).
+  void set_skin(double skin);
 
  private:
   void boxes(const std::vector<Vec3>& cp, const std::vector<Vec3>& sp, const std::vector<Vec3>* scp,
@@ -82,6 +85,10 @@ class CandidateSearch {
   SheetExclusion sheet_exclusion_;
   PairFilter capsules_excluded_, triangles_excluded_;
   std::vector<Aabb> capsule_core_, sheet_core_, capsule_boxes_, sheet_boxes_;
+  // Per point: where it was searched (a swept search: both positions); used marks the points of
+  // the primitives the selected pair types need.
+  std::vector<Aabb> capsule_point_box_, sheet_point_box_;
+  std::vector<char> capsule_point_used_, sheet_point_used_;
   Bvh capsule_tree_, sheet_tree_;
   bool built_ = false;
   double capsule_area_at_build_ = 0, sheet_area_at_build_ = 0;

@@ -48,6 +48,7 @@ HertzCoulomb::HertzCoulomb(const InteractionArgs& a) : bodies_(a.bodies), geomet
 
   selection_ = pair_selection(p);
   if (p.has("skin")) skin_ = p.real("skin");
+  if (p.has("skin_max")) skin_max_ = p.real("skin_max");
   if (p.has("self_exclusion.arclength")) exclusion_arclength_ = p.real("self_exclusion.arclength");
   exclusion_rings_ = int(p.integer("self_exclusion.rings"));
   if (p.has("self_exclusion.distance")) exclusion_distance_ = p.real("self_exclusion.distance");
@@ -76,6 +77,11 @@ void HertzCoulomb::build_search() {
   }
   const double skin = skin_ >= 0 ? skin_ : (std::isfinite(min_size) ? 0.5 * min_size : 0.0);
   const double arclength = exclusion_arclength_ >= 0 ? exclusion_arclength_ : 4 * max_radius;
+  base_skin_ = skin;
+  if (skin_max_ >= 0 && skin_max_ < base_skin_)
+    throw Error("hertz_coulomb: skin_max (" + std::to_string(skin_max_) + " m) is smaller than the skin (" +
+                std::to_string(base_skin_) + " m)");
+  if (skin_now_ < 0) skin_now_ = base_skin_;  // kept across a layout change
   search_ = std::make_unique<CandidateSearch>(std::move(capsules), std::move(sheets), selection_, skin);
   const int rings = exclusion_rings_;
   sheet_exclusion_distance_ = exclusion_distance_ >= 0 ? exclusion_distance_ : 2 * max_thickness;
@@ -264,12 +270,25 @@ void HertzCoulomb::begin_step(const StateView& s, const StepContext& ctx) {
   if (s.q) q_begin_.assign(s.q, s.q + 4 * std::size_t(s.num_nodes));
   const std::vector<Vec3> x = vertex_positions(s.x);
   const std::vector<Vec3> vel = vertex_velocities(s);
+  search_->set_skin(std::max(skin_now_, retry_skin_));
+  // A swept search: how far each vertex went in the trial that left the skin.
+  std::vector<double> swept;
   if (ctx.sweep_to) {
     const std::vector<Vec3> sweep = vertex_positions(ctx.sweep_to);
     search_->search(x, x, &sweep, &sweep);
+    swept.resize(x.size());
+    double travel = 0;  // per coordinate, of the fastest vertex
+    for (std::size_t v = 0; v < x.size(); ++v) {
+      swept[v] = (sweep[v] - x[v]).norm();
+      travel = std::max(travel, (sweep[v] - x[v]).cwiseAbs().maxCoeff());
+    }
+    // Should this step be rejected and retried, its next search covers such motion already
+    // (a rejection restores the history, skin_now_ with it; this is kept until an accept).
+    retry_skin_ = std::min(skin_motion_factor * travel, skin_cap());
   } else {
     search_->search(x, x);
   }
+  x_begin_ = x;
   std::vector<Candidate> next;
   const auto& segs = geometry_.segments();
   const auto& tris = geometry_.triangles();
@@ -298,9 +317,17 @@ void HertzCoulomb::begin_step(const StateView& s, const StepContext& ctx) {
       // covered trial every vertex moves by at most half the skin per coordinate, so two
       // primitives approach by at most sqrt(3) skin, and a pair farther apart than offset plus
       // that cannot touch within the step. Dropped, it costs no coupling in the matrix pattern
-      // (at paper size 254,451 of 311,501 candidates were such filament-sheet boxes). Not after
-      // a swept search: then the trial may lie anywhere in the swept boxes.
-      if (!ctx.sweep_to && closest(type, xv).distance >= pl.offset + std::sqrt(3.0) * search_->skin()) continue;
+      // (at paper size 254,451 of 311,501 candidates were such filament-sheet boxes). After a
+      // swept search a vertex may lie anywhere in the box of its two positions, so each side
+      // approaches by its farthest-going vertex's travel more.
+      double travel = 0;
+      if (!swept.empty()) {
+        const int na = type == PairType::sheet_sheet ? 3 : 2;
+        double ta = 0, tb = 0;
+        for (int k = 0; k < c.nv; ++k) (k < na ? ta : tb) = std::max(k < na ? ta : tb, swept[c.vertices[k]]);
+        travel = ta + tb;
+      }
+      if (closest(type, xv).distance >= pl.offset + std::sqrt(3.0) * search_->skin() + travel) continue;
       c.stencil = geometry_.stencil(c.vertices.data(), c.nv);
       if (damping_.kind == Damping::Kind::restitution) {
         const int na = type == PairType::sheet_sheet ? 3 : 2;
@@ -424,6 +451,11 @@ void HertzCoulomb::accept_step(const StateView& s) {
     damping_power += res[k].damping_power;
   }
   committed_ = std::move(next);
+  step_motion_ = 0;
+  for (std::size_t v = 0; v < x.size() && v < x_begin_.size(); ++v)
+    step_motion_ = std::max(step_motion_, (x[v] - x_begin_[v]).cwiseAbs().maxCoeff());
+  skin_now_ = std::clamp(std::max(skin_motion_factor * step_motion_, skin_decay * skin_now_), base_skin_, skin_cap());
+  retry_skin_ = 0;
   dissipated_friction_ += friction;
   dissipated_damping_ += 0.5 * (damping_power_ + damping_power) * s.dt;
   damping_power_ = damping_power;
@@ -438,6 +470,7 @@ std::vector<double> HertzCoulomb::save_history() const {
   }
   h.push_back(double(history_segments_));  // the capsule count the keys refer to (a layout change follows)
   h.push_back(damping_power_);              // the dashpot's last power (its work is a trapezoidal sum)
+  h.push_back(skin_now_);                   // the adapted skin of the next step
   return h;
 }
 
@@ -445,6 +478,7 @@ void HertzCoulomb::load_history(const std::vector<double>& h) {
   committed_.clear();
   if (h.empty()) {
     dissipated_friction_ = dissipated_damping_ = damping_power_ = 0;
+    skin_now_ = base_skin_;
     history_segments_ = int(geometry_.segments().size());
     return;
   }
@@ -462,6 +496,7 @@ void HertzCoulomb::load_history(const std::vector<double>& h) {
   const std::size_t end = 3 + n * per_contact;
   history_segments_ = h.size() > end ? int(h[end]) : int(geometry_.segments().size());
   damping_power_ = h.size() > end + 1 ? h[end + 1] : 0.0;  // absent in checkpoints written before it
+  skin_now_ = h.size() > end + 2 ? h[end + 2] : base_skin_;
 }
 
 std::vector<std::pair<std::string, double>> HertzCoulomb::quantities(const StateView& s) const {
@@ -487,7 +522,8 @@ std::vector<std::pair<std::string, double>> HertzCoulomb::quantities(const State
           {"friction_evaluations", double(friction_evaluations_)},
           {"searches_filament_filament", double(st.type_searches[0])},
           {"searches_filament_sheet", double(st.type_searches[1])},
-          {"searches_sheet_sheet", double(st.type_searches[2])}};
+          {"searches_sheet_sheet", double(st.type_searches[2])},
+          {"contact_skin", search_->skin()}};
   // The paper's Omega_c / Omega per sheet, named self_contact_fraction.<body> so analyses can
   // find it; only where sheet self-contact is searched (elsewhere it is unknown, not zero).
   if (search_->selection().sheet_sheet) {

@@ -98,6 +98,16 @@ class HertzCoulomb final : public ContactModel {
   double sheet_exclusion_distance_ = 0.0;
   PairSelection selection_;
   double skin_ = -1, exclusion_arclength_ = -1, exclusion_distance_ = -1;  // < 0: from the primitives' sizes
+  // The skin adapts to the motion: after each accepted step it becomes skin_motion_factor times
+  // the step's largest vertex displacement (per coordinate), decaying towards the base skin by
+  // skin_decay per step when the motion slows, never above skin_max. A snap (fast motion for
+  // many steps) then does not leave the skin at every step and redo it with a swept search.
+  double base_skin_ = 0, skin_max_ = -1, skin_now_ = -1;  // skin_max_ < 0: skin_max_factor x base
+  static constexpr double skin_motion_factor = 4.0, skin_decay = 0.8, skin_max_factor = 8.0;
+  double skin_cap() const { return skin_max_ >= 0 ? skin_max_ : skin_max_factor * base_skin_; }
+  double retry_skin_ = 0;       // from a swept search, for the step's retries (not history)
+  double step_motion_ = 0;      // the last accepted step's largest vertex displacement
+  std::vector<Vec3> x_begin_;   // the vertices at the step's beginning
   int exclusion_rings_ = 1;
   int history_segments_ = 0;  // capsules of the layout committed_'s keys refer to
   std::vector<Elastic> material_;  // per body

@@ -20,7 +20,8 @@ void register_types(tendril::Registry& r) {
   s.string("friction.tangent", "lagged (symmetric, default) or exact (non-symmetric, needs solver lu)").one_of({"lagged", "exact"}).defaults(std::string("lagged"));
   s.real("damping.restitution", "-", "Kelvin–Voigt dashpot set by a restitution coefficient in (0, 1]").greater_than(0).at_most(1).optional();
   s.real("damping.coefficient", "N s/m", "Kelvin–Voigt linear dashpot coefficient").at_least(0).optional();
-  s.real("skin", "m", "candidate search skin (default: half the smallest radius or half thickness)").at_least(0).optional();
+  s.real("skin", "m", "candidate search skin, the smallest it adapts to (default: half the smallest radius or half thickness)").at_least(0).optional();
+  s.real("skin_max", "m", "the largest skin it adapts to after fast steps (default 8 x skin; = skin: a fixed skin)").at_least(0).optional();
   s.real("self_exclusion.arclength", "m", "capsules of one filament closer than this along it never collide (default 4 r)").at_least(0).optional();
   s.real("self_exclusion.distance", "m", "triangles of one sheet closer than this in the reference configuration never "
                                          "collide (default 2 h, the largest thickness; 0: none)")

@@ -9,7 +9,8 @@ tendril_add_test(test_hertz_coulomb
 # The plugin in scene runs (loads the plugins from the build tree).
 tendril_add_test(test_hertz_coulomb_scenes SOURCES crossed_beams_scene_test.cpp resume_scene_test.cpp body_material_scene_test.cpp
   tunnelling_scene_test.cpp rings_scene_test.cpp ring_self_contact_test.cpp thick_sheet_scene_test.cpp
-  injection_contact_scene_test.cpp energy_balance_scene_test.cpp growth_push_scene_test.cpp)
+  injection_contact_scene_test.cpp energy_balance_scene_test.cpp growth_push_scene_test.cpp
+  adaptive_skin_scene_test.cpp)
 foreach(plugin tendril_hertz_coulomb tendril_reissner_beam tendril_loop_shell tendril_rigid_cavity tendril_static tendril_newmark tendril_explicit tendril_dynamics)
   if(TARGET ${plugin})
     add_dependencies(test_hertz_coulomb_scenes ${plugin})

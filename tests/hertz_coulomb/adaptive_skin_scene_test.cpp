@@ -1,0 +1,87 @@
+// The contact search's skin adapts to the motion. A filament pressed lightly onto a sheet is
+// dragged along it at 0.1 m/s in steps of 1 ms: 0.1 mm per step, where the default skin
+// (half of min(r, h/2) = 0.125 mm) covers 0.0625 mm per coordinate. With a fixed skin
+// (skin_max = skin) every step leaves it and is redone with a swept search; with the adaptive
+// default only the first is, after which the skin is 4 x 0.1 mm. The two runs follow the same
+// trajectory (the candidates differ, the contacts do not).
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include <tendril_test/recording_run.hpp>
+
+namespace {
+
+std::string scene(const std::string& skin) {
+  return R"(
+bodies:
+  - name: sheet
+    element: loop_shell
+    mesh: {generator: rectangle, size: [0.02, 0.02], elements: [8, 8], origin: [-0.01, -0.01, 0]}
+    material: {E: 1.0e5, nu: 0.3333333333, density: 1000}
+    thickness: 0.0005
+    boundary:
+      - {plane: {axis: x, at: -0.01}, fix: all}
+      - {plane: {axis: x, at: 0.01}, fix: all}
+      - {plane: {axis: y, at: -0.01}, fix: all}
+      - {plane: {axis: y, at: 0.01}, fix: all}
+  - name: filament
+    element: reissner_beam
+    mesh: {generator: line, start: [-0.004, 0.0003, 0.00073], end: [0.004, -0.0002, 0.00073], elements: 4}
+    material: {E: 1.0e9, nu: 0.3333333333, rho: 1000}
+    section: {r: 0.0005}
+    boundary:
+      - {all: true, fix: [uy, uz, rx, ry, rz]}
+      - {all: true, prescribe: {dof: ux, value: {type: linear, value0: 0, slope: 0.1}}}
+interactions:
+  - {type: hertz_coulomb, pairs: [filament-sheet], damping: {restitution: 0.5})" +
+         skin + R"(}
+integrator: {type: newmark, dt: 0.001, dt_max: 0.001, t_end: 0.02}
+)";
+}
+
+struct Outcome {
+  tendril::RunStats stats;
+  std::vector<double> x;
+  double contacts = 0, skin = 0;
+};
+
+Outcome run(const std::string& skin) {
+  tendril::Registry registry;
+  tendril::PluginLoader loader{registry};
+  auto s = tendril::load_scene_text(scene(skin), "drag.yaml", tendril::SceneOptions{}, loader);
+  const auto& contact = *s->model.interactions()[0].model;
+  Outcome o;
+  tendril::testing::RecordingRun rec(s->model, [&](const tendril::Model& m, const tendril::StepInfo&) {
+    for (const auto& [k, v] : contact.quantities(m.view())) {
+      if (k == "contacts_filament_sheet") o.contacts = std::max(o.contacts, v);
+      if (k == "contact_skin") o.skin = v;
+    }
+  });
+  s->integrator->run(rec);
+  EXPECT_NEAR(s->model.state().t, 0.02, 1e-12);
+  o.stats = rec.stats();
+  o.x = s->model.state().x;
+  return o;
+}
+
+TEST(AdaptiveSkin, AFastSlideLeavesTheSkinOnceNotAtEveryStep) {
+  const Outcome fixed = run(", skin: 0.000125, skin_max: 0.000125");
+  const Outcome adaptive = run("");
+  ASSERT_GE(fixed.stats.steps, 20);
+  EXPECT_GT(fixed.contacts, 0);  // it slides in contact, not above the sheet
+  EXPECT_GE(fixed.stats.search_redos, fixed.stats.steps - 1);
+  EXPECT_LE(adaptive.stats.search_redos, 1);
+  EXPECT_EQ(adaptive.stats.steps, fixed.stats.steps);
+  // Four times the last step's 0.1 mm (the per-coordinate travel of the fastest vertex).
+  EXPECT_NEAR(adaptive.skin, 4 * 0.0001, 1e-6);
+  EXPECT_NEAR(fixed.skin, 0.000125, 1e-15);
+  ASSERT_EQ(adaptive.x.size(), fixed.x.size());
+  double diff = 0;
+  for (std::size_t i = 0; i < fixed.x.size(); ++i) diff = std::max(diff, std::abs(adaptive.x[i] - fixed.x[i]));
+  EXPECT_LT(diff, 1e-9);  // m: the same trajectory to well below Newton's tolerance
+}
+
+}  // namespace
