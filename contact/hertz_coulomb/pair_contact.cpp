@@ -42,6 +42,8 @@ PairLaw make_pair_law(PairType type, const Elastic& a, const Elastic& b, double 
   law.effective_mass = effective_mass;
   law.mu = mu;
   law.shear_modulus = effective_shear_modulus(a, b);
+  law.size_a = size_a;
+  law.size_b = size_b;
   return law;
 }
 
@@ -62,13 +64,61 @@ void for_each_sample(const CapsuleSampling& sampling, const Vec3* x, F&& f) {
   for (int q = 0; q < sampling.samples(); ++q) f(sample_triangle(sampling.parameter(q), x), sampling.weight(q));
 }
 
+// The samples of a capsule–capsule pair's line law: each capsule's against the other, with half
+// their weights (capsule_pair.hpp). f(closest pair, Hertz constant, weight, R*).
+struct CapsuleSampleConstants {
+  double k_a, k_b, radius_a, radius_b;  // per unit weight; the samples' R*
+};
+CapsuleSampleConstants capsule_sample_constants(const PairLaw& law) {
+  // k = 4/3 E* sqrt(R*): the samples' constants scale with the square root of their R*.
+  const double ra = sample_radius(law.size_a, law.size_b), rb = sample_radius(law.size_b, law.size_a);
+  return {0.5 * law.k * std::sqrt(ra / law.effective_radius), 0.5 * law.k * std::sqrt(rb / law.effective_radius), ra, rb};
+}
+template <class F>
+void for_each_capsule_sample(const PairLag& lag, const PairLaw& law, const Vec3* x, F&& f) {
+  const CapsuleSampleConstants k = capsule_sample_constants(law);
+  for (int q = 0; q < lag.sampling.samples(); ++q)
+    f(sample_on_a(lag.sampling.parameter(q), x), lag.sampling.weight(q) * k.k_a, 0.5 * lag.sampling.weight(q), k.radius_a);
+  for (int q = 0; q < lag.sampling_b.samples(); ++q)
+    f(sample_on_b(lag.sampling_b.parameter(q), x), lag.sampling_b.weight(q) * k.k_b, 0.5 * lag.sampling_b.weight(q),
+      k.radius_b);
+}
+
+// The friction data of a set of touching contacts: their load centre.
+struct LoadCentre {
+  double force = 0, stiffness = 0, line_k = 0;
+  std::array<double, max_pair_vertices> weights{};
+  Vec3 normal = Vec3::Zero();
+  // One contact: its closest pair, Hertz constant k, and Mindlin's k_t at its R* times weight.
+  void add(const ClosestPair& p, double k, double weight, double radius, const PairLaw& law, const Vec3* v, int n,
+           double factor = 1.0) {
+    const double delta = law.offset - p.distance;
+    if (!(delta > 0 && p.distance > 0)) return;
+    const double rate = -distance_rate(distance_gradient(p), v, n);
+    const double f = factor * kelvin_voigt(k, law.damping, delta, rate, law.effective_mass).force;
+    if (!(f > 0)) return;
+    force += f;
+    for (int j = 0; j < n; ++j) weights[j] += f * p.c[j];
+    normal += f * (p.point_a - p.point_b) / p.distance;
+    stiffness += factor * weight * mindlin_tangential_stiffness(law.shear_modulus, radius, delta);
+    line_k += factor * k;
+  }
+  void into(PairLag& lag, int n) const {
+    if (!(force > 0 && normal.norm() > 0)) return;
+    for (int j = 0; j < n; ++j) lag.weights[j] = weights[j] / force;
+    lag.touching = true;
+    lag.friction.normal = normal.normalized();
+    lag.friction.normal_force = force;
+    lag.friction.stiffness = stiffness;
+    lag.line_stiffness = line_k;
+  }
+};
+
 PairLag begin_line_step(const PairLaw& law, const Vec3* x, const Vec3* v) {
   PairLag lag;
   // capsule–sheet: R* is the capsule's radius (hertz.hpp).
   lag.sampling = capsule_sampling((x[1] - x[0]).norm(), law.effective_radius);
-  double force = 0, stiffness = 0, line_k = 0, nearest = INFINITY;
-  std::array<double, max_pair_vertices> weights{};
-  Vec3 normal = Vec3::Zero();
+  double nearest = INFINITY;
   // Not touching: the nearest sample's points, which the next step's carry-over starts from.
   for_each_sample(lag.sampling, x, [&](const ClosestPair& p, double) {
     if (p.distance > 0 && p.distance < nearest) {
@@ -77,81 +127,15 @@ PairLag begin_line_step(const PairLaw& law, const Vec3* x, const Vec3* v) {
       lag.friction.normal = (p.point_a - p.point_b) / p.distance;
     }
   });
+  LoadCentre centre;
   for_each_sample(lag.sampling, x, [&](const ClosestPair& p, double w) {
-    const double delta = law.offset - p.distance;
-    if (!(delta > 0 && p.distance > 0)) return;
-    const double rate = -distance_rate(distance_gradient(p), v, 5);
-    const double f = kelvin_voigt(w * law.k, law.damping, delta, rate, law.effective_mass).force;
-    if (!(f > 0)) return;
-    force += f;
-    for (int k = 0; k < 5; ++k) weights[k] += f * p.c[k];
-    normal += f * (p.point_a - p.point_b) / p.distance;
-    stiffness += w * mindlin_tangential_stiffness(law.shear_modulus, law.effective_radius, delta);
-    line_k += w * law.k;
+    centre.add(p, w * law.k, w, law.effective_radius, law, v, 5);
   });
-  if (force > 0 && normal.norm() > 0) {
-    for (int k = 0; k < 5; ++k) lag.weights[k] = weights[k] / force;
-    lag.touching = true;
-    lag.friction.normal = normal.normalized();
-    lag.friction.normal_force = force;
-    lag.friction.stiffness = stiffness;
-    lag.line_stiffness = line_k;
-  }
+  centre.into(lag, 5);
   return lag;
 }
 
-// The normal part of a capsule–sheet pair: the sum over its samples.
-void evaluate_line(const PairLaw& law, const PairLag& lag, const Vec3* x, const Vec3* v, PairResult& r) {
-  const int n = 5, dofs = 3 * n;
-  if (!may_touch(PairType::capsule_sheet, x, law.offset)) {
-    r.delta = law.offset - distance_lower_bound(PairType::capsule_sheet, x);
-    return;
-  }
-  double deepest = -INFINITY, depth_sum = 0;
-  Vec3 point = Vec3::Zero(), normal = Vec3::Zero();
-  Eigen::VectorXd vel;
-  if (v) {
-    vel.resize(dofs);
-    for (int k = 0; k < n; ++k) vel.segment<3>(3 * k) = v[k];
-  }
-  for_each_sample(lag.sampling, x, [&](const ClosestPair& p, double w) {
-    const double delta = law.offset - p.distance;
-    deepest = std::max(deepest, delta);
-    if (!(delta > 0 && p.distance > 0)) return;
-    const DistanceDerivatives d = distance_derivatives(p, x);
-    const double rate = -distance_rate(d.gradient, v, n);
-    const NormalForce f = kelvin_voigt(w * law.k, law.damping, delta, rate, law.effective_mass);
-    r.active = true;
-    r.energy += hertz(w * law.k, delta).energy;
-    r.normal_force += f.force;
-    r.damping_power += f.dissipation;
-    r.force += f.force * d.gradient;
-    r.stiffness += f.d_delta * d.gradient * d.gradient.transpose() - f.force * d.hessian;
-    if (v && f.d_rate != 0) {
-      r.stiffness += f.d_rate * d.gradient * (d.hessian * vel).transpose();
-      r.damping += f.d_rate * d.gradient * d.gradient.transpose();
-    }
-    depth_sum += delta;
-    point += delta * p.point_a;
-    normal += delta * d.normal;
-  });
-  r.delta = std::isfinite(deepest) ? deepest : law.offset - distance_lower_bound(PairType::capsule_sheet, x);
-  if (r.active) {
-    r.point = point / depth_sum;
-    r.normal = normal.norm() > 0 ? Vec3(normal.normalized()) : Vec3::Zero();
-  }
-}
-
-}  // namespace
-
-Vec3 relative_position(const PairLag& lag, const Vec3* x, int vertices) {
-  Vec3 r = Vec3::Zero();
-  for (int k = 0; k < vertices; ++k) r += lag.weights[k] * x[k];
-  return r;
-}
-
-PairLag begin_pair_step(PairType type, const PairLaw& law, const Vec3* x, const Vec3* v) {
-  if (type == PairType::capsule_sheet) return begin_line_step(law, x, v);
+PairLag begin_point_step(PairType type, const PairLaw& law, const Vec3* x, const Vec3* v) {
   const int n = pair_vertices(type);
   const ClosestPair pair = closest(type, x);
   PairLag lag;
@@ -164,7 +148,175 @@ PairLag begin_pair_step(PairType type, const PairLaw& law, const Vec3* x, const 
   lag.touching = true;
   lag.friction.normal_force = kelvin_voigt(law.k, law.damping, delta, rate, law.effective_mass).force;
   lag.friction.stiffness = mindlin_tangential_stiffness(law.shear_modulus, law.effective_radius, delta);
+  lag.line_stiffness = law.k;
   return lag;
+}
+
+// Capsule–capsule: the point law's lag where the pair crosses; else the load centre of the
+// point contact and the samples, weighted (1 - beta) and beta.
+PairLag begin_capsule_pair_step(const PairLaw& law, const Vec3* x, const Vec3* v) {
+  PairLag lag = begin_point_step(PairType::capsule_capsule, law, x, v);
+  lag.sampling = capsule_sampling((x[1] - x[0]).norm(), law.size_a);
+  lag.sampling_b = capsule_sampling((x[3] - x[2]).norm(), law.size_b);
+  const double beta = capsule_blend_value(x);
+  if (beta == 0) return lag;
+  LoadCentre centre;
+  if (beta < 1)
+    centre.add(closest(PairType::capsule_capsule, x), law.k, 1.0, law.effective_radius, law, v, 4, 1.0 - beta);
+  for_each_capsule_sample(lag, law, x, [&](const ClosestPair& p, double k, double w, double radius) {
+    centre.add(p, k, w, radius, law, v, 4, beta);
+  });
+  lag.touching = false;
+  lag.friction.normal_force = lag.friction.stiffness = lag.line_stiffness = 0;
+  centre.into(lag, 4);
+  return lag;
+}
+
+// The normal part of a pair: Hertz springs with Kelvin–Voigt dashpots, one per contact (the
+// point law) or per sample (the line laws), summed.
+struct NormalPart {
+  explicit NormalPart(int dofs)
+      : force(Eigen::VectorXd::Zero(dofs)),
+        elastic_force(Eigen::VectorXd::Zero(dofs)),
+        stiffness(Eigen::MatrixXd::Zero(dofs, dofs)),
+        damping(Eigen::MatrixXd::Zero(dofs, dofs)) {}
+  bool active = false;
+  double energy = 0, normal_force = 0, damping_power = 0;
+  double depth_sum = 0;  // the records' point and normal: depth-weighted means
+  Vec3 point_sum = Vec3::Zero(), normal_sum = Vec3::Zero();
+  Eigen::VectorXd force, elastic_force;  // on the vertices; elastic_force = -dE/dx
+  Eigen::MatrixXd stiffness, damping;
+
+  // One Hertz contact of constant k at closest pair p; vel: the vertices' velocities (or null).
+  void add(const ClosestPair& p, double k, const PairLaw& law, const Vec3* x, const Vec3* v, const Eigen::VectorXd* vel,
+           int n) {
+    const double delta = law.offset - p.distance;
+    if (!(delta > 0 && p.distance > 0)) return;
+    const DistanceDerivatives d = distance_derivatives(p, x);
+    const double rate = -distance_rate(d.gradient, v, n);  // d delta / dt
+    const NormalForce f = kelvin_voigt(k, law.damping, delta, rate, law.effective_mass);
+    const HertzResponse e = hertz(k, delta);
+    active = true;
+    energy += e.energy;
+    normal_force += f.force;
+    damping_power += f.dissipation;
+    // Vertex force F_n grad d; delta = offset - d, rate = -grad d . v.
+    force += f.force * d.gradient;
+    elastic_force += e.force * d.gradient;
+    stiffness += f.d_delta * d.gradient * d.gradient.transpose() - f.force * d.hessian;
+    if (vel && f.d_rate != 0) {
+      // d rate / d x = -H_d v
+      stiffness += f.d_rate * d.gradient * (d.hessian * *vel).transpose();
+      damping += f.d_rate * d.gradient * d.gradient.transpose();
+    }
+    depth_sum += delta;
+    point_sum += delta * p.point_a;
+    normal_sum += delta * d.normal;
+  }
+  void into(PairResult& r) const {
+    r.active = active;
+    r.energy = energy;
+    r.normal_force = normal_force;
+    r.damping_power = damping_power;
+    r.force = force;
+    r.stiffness = stiffness;
+    r.damping = damping;
+    if (active) {
+      r.point = point_sum / depth_sum;
+      r.normal = normal_sum.norm() > 0 ? Vec3(normal_sum.normalized()) : Vec3::Zero();
+    }
+  }
+};
+
+Eigen::VectorXd stacked(const Vec3* v, int n) {
+  Eigen::VectorXd out(3 * n);
+  for (int k = 0; k < n; ++k) out.segment<3>(3 * k) = v[k];
+  return out;
+}
+
+// The normal part of a capsule–sheet pair: the sum over its samples.
+void evaluate_line(const PairLaw& law, const PairLag& lag, const Vec3* x, const Vec3* v, PairResult& r) {
+  const int n = 5;
+  if (!may_touch(PairType::capsule_sheet, x, law.offset)) {
+    r.delta = law.offset - distance_lower_bound(PairType::capsule_sheet, x);
+    return;
+  }
+  const Eigen::VectorXd vel = v ? stacked(v, n) : Eigen::VectorXd();
+  NormalPart part(3 * n);
+  double deepest = -INFINITY;
+  for_each_sample(lag.sampling, x, [&](const ClosestPair& p, double w) {
+    deepest = std::max(deepest, law.offset - p.distance);
+    part.add(p, w * law.k, law, x, v, v ? &vel : nullptr, n);
+  });
+  part.into(r);
+  r.delta = std::isfinite(deepest) ? deepest : law.offset - distance_lower_bound(PairType::capsule_sheet, x);
+}
+
+// The point law of a capsule–capsule or sheet–sheet pair.
+void evaluate_point(PairType type, const PairLaw& law, const Vec3* x, const Vec3* v, PairResult& r) {
+  const int n = pair_vertices(type);
+  if (!may_touch(type, x, law.offset)) {
+    r.delta = law.offset - distance_lower_bound(type, x);
+    return;
+  }
+  const ClosestPair pair = closest(type, x);
+  r.delta = law.offset - pair.distance;
+  const Eigen::VectorXd vel = v ? stacked(v, n) : Eigen::VectorXd();
+  NormalPart part(3 * n);
+  part.add(pair, law.k, law, x, v, v ? &vel : nullptr, n);
+  if (part.active) part.into(r);
+}
+
+// Capsule–capsule: (1 - beta) point + beta line, with the blend's own terms (capsule_pair.hpp).
+void evaluate_capsule_pair(const PairLaw& law, const PairLag& lag, const Vec3* x, const Vec3* v, PairResult& r) {
+  const int n = 4;
+  if (!may_touch(PairType::capsule_capsule, x, law.offset)) {
+    r.delta = law.offset - distance_lower_bound(PairType::capsule_capsule, x);
+    return;
+  }
+  const CapsuleBlend b = capsule_blend(x);
+  if (b.beta == 0) return evaluate_point(PairType::capsule_capsule, law, x, v, r);
+  const ClosestPair pair = closest(PairType::capsule_capsule, x);
+  r.delta = law.offset - pair.distance;
+  const Eigen::VectorXd vel = v ? stacked(v, n) : Eigen::VectorXd();
+  const Eigen::VectorXd* velp = v ? &vel : nullptr;
+  NormalPart point(3 * n), line(3 * n);
+  if (b.beta < 1) point.add(pair, law.k, law, x, v, velp, n);
+  for_each_capsule_sample(lag, law, x, [&](const ClosestPair& p, double k, double, double) {
+    line.add(p, k, law, x, v, velp, n);
+  });
+  if (!point.active && !line.active) return;
+  const double beta = b.beta, dE = line.energy - point.energy;
+  NormalPart blend(3 * n);
+  blend.active = true;
+  blend.energy = (1 - beta) * point.energy + beta * line.energy;
+  blend.normal_force = (1 - beta) * point.normal_force + beta * line.normal_force;
+  blend.damping_power = (1 - beta) * point.damping_power + beta * line.damping_power;
+  blend.force = (1 - beta) * point.force + beta * line.force - dE * b.gradient;
+  // K = -d force / dx, the elastic energies' gradients being -elastic_force.
+  blend.stiffness = (1 - beta) * point.stiffness + beta * line.stiffness -
+                    (line.force - point.force) * b.gradient.transpose() -
+                    b.gradient * (line.elastic_force - point.elastic_force).transpose() + dE * b.hessian;
+  blend.damping = (1 - beta) * point.damping + beta * line.damping;
+  blend.depth_sum = (1 - beta) * point.depth_sum + beta * line.depth_sum;
+  blend.point_sum = (1 - beta) * point.point_sum + beta * line.point_sum;
+  blend.normal_sum = (1 - beta) * point.normal_sum + beta * line.normal_sum;
+  if (!(blend.depth_sum > 0)) blend.depth_sum = 1, blend.point_sum = pair.point_a, blend.normal_sum = Vec3::Zero();
+  blend.into(r);
+}
+
+}  // namespace
+
+Vec3 relative_position(const PairLag& lag, const Vec3* x, int vertices) {
+  Vec3 r = Vec3::Zero();
+  for (int k = 0; k < vertices; ++k) r += lag.weights[k] * x[k];
+  return r;
+}
+
+PairLag begin_pair_step(PairType type, const PairLaw& law, const Vec3* x, const Vec3* v) {
+  if (type == PairType::capsule_sheet) return begin_line_step(law, x, v);
+  if (type == PairType::capsule_capsule) return begin_capsule_pair_step(law, x, v);
+  return begin_point_step(type, law, x, v);
 }
 
 Sections pair_sections(PairType type, const PairLag& lag, double radius_a, double radius_b, const bool* rotates,
@@ -205,32 +357,9 @@ PairResult evaluate_pair(PairType type, const PairLaw& law, const PairLag& lag, 
   r.damping = Eigen::MatrixXd::Zero(dofs, dofs);
   r.friction.next = history;
 
-  const bool line = type == PairType::capsule_sheet;
-  if (line) evaluate_line(law, lag, x, v, r);
-  const bool close = !line && may_touch(type, x, law.offset);
-  const ClosestPair pair = close ? closest(type, x) : ClosestPair{};
-  if (!line) r.delta = law.offset - (close ? pair.distance : distance_lower_bound(type, x));
-  if (close && r.delta > 0 && pair.distance > 0) {
-    r.active = true;
-    r.point = pair.point_a;
-    r.normal = (pair.point_a - pair.point_b) / pair.distance;
-    const DistanceDerivatives d = distance_derivatives(pair, x);
-    const double rate = -distance_rate(d.gradient, v, n);  // d delta / dt
-    const NormalForce f = kelvin_voigt(law.k, law.damping, r.delta, rate, law.effective_mass);
-    r.energy = hertz(law.k, r.delta).energy;
-    r.normal_force = f.force;
-    r.damping_power = f.dissipation;
-    // Vertex force F_n grad d; delta = offset - d, rate = -grad d . v.
-    r.force = f.force * d.gradient;
-    r.stiffness = f.d_delta * d.gradient * d.gradient.transpose() - f.force * d.hessian;
-    if (v && f.d_rate != 0) {
-      Eigen::VectorXd vel(dofs);
-      for (int k = 0; k < n; ++k) vel.segment<3>(3 * k) = v[k];
-      // d rate / d x = -H_d v
-      r.stiffness += f.d_rate * d.gradient * (d.hessian * vel).transpose();
-      r.damping = f.d_rate * d.gradient * d.gradient.transpose();
-    }
-  }
+  if (type == PairType::capsule_sheet) evaluate_line(law, lag, x, v, r);
+  else if (type == PairType::capsule_capsule) evaluate_capsule_pair(law, lag, x, v, r);
+  else evaluate_point(type, law, x, v, r);
 
   if (lag.touching && law.mu.mu_s > 0 && lag.friction.normal_force > 0) {
     r.friction_evaluated = true;
@@ -241,7 +370,7 @@ PairResult evaluate_pair(PairType type, const PairLaw& law, const PairLag& lag, 
     } else {
       // A line contact's normal force as a function of its load centre's distance: the touching
       // samples' constants together (the sum of the samples' forces at equal depths).
-      const double k = line ? lag.line_stiffness : law.k, offset = law.offset;
+      const double k = lag.line_stiffness, offset = law.offset;
       r.friction = friction_exact(law.mu, lag.friction.stiffness, history, xs, y, [k, offset](double d) {
         const HertzResponse h = hertz(k, offset - d);
         return NormalOfDistance{h.force, -h.stiffness};

@@ -19,6 +19,7 @@
 #include <Eigen/Core>
 
 #include "capsule_line.hpp"
+#include "capsule_pair.hpp"
 #include "closest_pair.hpp"
 #include "friction.hpp"
 #include "hertz.hpp"
@@ -39,6 +40,7 @@ struct PairLaw {
   FrictionCoefficients mu;    // mu_s = 0: no friction
   double shear_modulus = 0;   // G*, for Mindlin's k_t
   double effective_radius = 0;  // R*
+  double size_a = 0, size_b = 0;  // r or h of each side (capsule–capsule samples: capsule_pair.hpp)
 };
 
 PairLaw make_pair_law(PairType type, const Elastic& a, const Elastic& b, double size_a, double size_b,
@@ -51,7 +53,9 @@ struct PairLag {
   bool touching = false;  // overlapping at the step's beginning (else no friction in this step)
   // Capsule–sheet pairs: the capsule's samples (capsule_line.hpp). Friction acts at the samples'
   // load centre: weights, normal and normal force are the samples' force-weighted means and sums.
-  CapsuleSampling sampling;
+  // Capsule–capsule pairs: both capsules' samples, and the blend at the step's beginning
+  // (capsule_pair.hpp); friction acts at the load centre of the blended point and line laws.
+  CapsuleSampling sampling, sampling_b;
   double line_stiffness = 0;  // sum of the touching samples' Hertz constants (the exact friction form's F_n(d))
 };
 

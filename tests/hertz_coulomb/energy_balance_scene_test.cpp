@@ -11,11 +11,19 @@
 // dashpot's power by the trapezoid, which differ from it by O(h) at each stick–slip transition
 // (the friction force jumps within the step) and O(h^2) elsewhere: the defect must fall at
 // least linearly with the step (halving h takes it below 0.6 of what it was) and stay below
-// 2e-3 E0 at h = 1.25e-4 s (measured 1.07e-3 E0 there and 3.6e-4 E0 at h/2). Rolling is no
-// slip, so the friction counter takes only those transitions' share, which vanishes with h
-// (measured 1.06e-3 and 3.8e-4 E0); counting the centre lines' relative motion as slip, as the
-// contact did before the sections' surface points, left a defect that hardly fell with h:
-// 4.1e-3 E0 at 2.5e-4 s and 3.7e-3 E0 at 1.25e-4 s (1.4e-3 and 1.07e-3 now). No pair overlaps by more than the admissible 0.5 r.
+// 2e-3 E0 at h = 1.25e-4 s (measured 6.1e-4 E0 there and 2.9e-4 E0 at h/2; 9.0e-4 and 3.6e-4 with
+// the single-point capsule law). Rolling is no
+// slip: b is a polygon of 32 chords, and it slips only while a vertex rolls over (every 20 ms,
+// the contact moving to the next chord, a small impact after which b bounces: it touches in
+// about half the steps), in 26, 19 and 16 % of the contact steps at h, h/2, h/4, where counting
+// the centre lines' motion as slip would slip in all of them. So the friction work converges to that of those episodes, not to zero: at h = 2.5e-4 ...
+// 1.56e-5 s, 1.53, 0.70, 0.47, 0.30, 0.27 x 1e-3 E0 (8.5, 3.9, 2.6, 1.7, 1.5 x 1e-6 J), and
+// 1.9, 0.83, 0.38, 0.24, 0.23 x 1e-3 E0 with the single-point capsule law before the blended one
+// (capsule_pair.hpp). Checked: the successive differences shrink (h, h/2, h/4), the slipping
+// steps stay below a third of the contact steps, the work below 1e-3 E0. Counting the centre lines'
+// relative motion as slip, as the contact did before the sections' surface points, slipped
+// throughout and left a defect that hardly fell with h: 4.1e-3 E0 at 2.5e-4 s and 3.7e-3 E0 at
+// 1.25e-4 s. No pair overlaps by more than the admissible 0.5 r.
 //
 // Self contact after buckling: an overcurved ring (natural curvature 3/R, R = 50 mm, r = 2 mm,
 // 48 elements, reference: straight), whose flat circle is unstable, given a fading m = 2 kick;
@@ -70,7 +78,7 @@ integrator: {type: newmark, dt: )" + format_double(dt) + R"(, adaptive: false, r
 
 struct Balance {
   double E0 = NAN, worst = 0, friction = 0, damping = 0, min_gap = INFINITY, kinetic = NAN;
-  int contact_steps = 0, final_contacts = 0;
+  int contact_steps = 0, final_contacts = 0, slip_steps = 0;
 };
 
 double scalar(const tendril::StepInfo& info, const char* name) {
@@ -94,6 +102,7 @@ Balance run(const std::string& yaml, double t_end) {
     for (const auto& [name, value] : contact.quantities(m.view())) {
       if (name == "dissipated_friction") b.friction = value;
       if (name == "dissipated_damping") b.damping = value;
+      if (name == "slip") b.slip_steps += value > 0;
     }
     const double total = scalar(info, "balance") + b.friction + b.damping;  // balance: T + U + W_damp - W_ext
     if (info.step == 0) b.E0 = total;
@@ -105,7 +114,7 @@ Balance run(const std::string& yaml, double t_end) {
 }
 
 TEST(EnergyBalance, ARingRollingOnARingUnderItsWeightClosesTheBalanceWithFrictionAndDamping) {
-  const Balance coarse = run(scene(1.25e-4), 0.05), fine = run(scene(6.25e-5), 0.05);
+  const Balance coarse = run(scene(1.25e-4), 0.05), fine = run(scene(6.25e-5), 0.05), finer = run(scene(3.125e-5), 0.05);
   const double m = rho * M_PI * r * r * 2 * N * R * std::sin(M_PI / N);
   const double E0 = 0.5 * m * v * v + 0.5 * m * R * R * std::pow(v / (R + r), 2);  // hoop: I = m R^2
   EXPECT_NEAR(fine.E0, E0, 1e-2 * E0);  // the 32-chord polygon's inertia against the hoop's
@@ -115,7 +124,8 @@ TEST(EnergyBalance, ARingRollingOnARingUnderItsWeightClosesTheBalanceWithFrictio
   EXPECT_LT(coarse.worst, 2e-3 * coarse.E0);
   EXPECT_LT(fine.worst, 0.6 * coarse.worst);
   EXPECT_LT(fine.friction, 1e-3 * fine.E0);
-  EXPECT_LT(fine.friction, 0.6 * coarse.friction);
+  EXPECT_LT(std::abs(finer.friction - fine.friction), std::abs(fine.friction - coarse.friction));
+  for (const Balance* b : {&coarse, &fine, &finer}) EXPECT_LT(3 * b->slip_steps, b->contact_steps);
   EXPECT_GE(std::min(coarse.min_gap, fine.min_gap), -0.5 * r);
 }
 
