@@ -5,9 +5,9 @@
 # numbers; everything else follows from them.
 #   tendril check scenes/paper/ring_in_sheet.yaml --set sigma=30 --set mu=0.5
 #   tendril run   scenes/paper/ring_in_sheet.yaml --set seed=2 --out out/sheet_s2
-# Cost: every Newton iteration factorizes the whole model; steps of 1e-3 s and more after the
-# start. On a level-3 sheet growth to l = 1.2 takes 194 steps and 92 s of CPU
-# (scenes/paper/README.md "Known limits").
+# Cost: steps of 1e-3 s and more after the start, a GMRES solve per Newton iteration. On a
+# level-3 sheet growth to l = 3.2 (first self-contact at l = 2.71) took 2309 steps and 20 min
+# with full Newton (scenes/paper/README.md).
 scene: {name: ring-in-sheet, description: "the paper's ring filament growing in a closed elastic sheet"}
 
 parameters:
@@ -72,6 +72,11 @@ integrator:
   # alpha with rho_infinity 0: still second order on the resolved motion). With 0.9 the
   # start's rotary ringing holds the step near 1e-4 s before contact (scenes/paper/README.md).
   rho_infinity: 0
+  # Each iteration assembles the tangent and solves it by GMRES preconditioned with a kept
+  # factorization, refactorized only when GMRES does not converge: 0.04 factorizations per step
+  # on a level-4 sheet against 3.1 with full Newton, 5.3x less wall time to l = 1.1, the same
+  # trajectory (scenes/paper/README.md "Factorizations").
+  newton: krylov
   # A rotation error counts as the displacement it gives at the node's radius of gyration (about
   # 0.58 r for the filament), not in rad: in rad the rotary ringing held the step at 1e-6 s.
   rotation_error: gyration
