@@ -395,22 +395,23 @@ void HertzCoulomb::evaluate(const StateView& s, LocalSink& sink) {
   const std::vector<Vec3> vel = vertex_velocities(s);
   std::vector<double> f, K;
   for (int g = 0; g < int(candidates_.size()); ++g) {
-    Candidate& c = candidates_[g];
+    const Candidate& c = candidates_[g];
     Vec3 xv[max_pair_vertices], vv[max_pair_vertices];
     for (int k = 0; k < c.nv; ++k) xv[k] = x[c.vertices[k]], vv[k] = vel.empty() ? Vec3::Zero() : vel[c.vertices[k]];
     Sections sec;
-    c.result = evaluate_pair(c.type, c.law, c.lag, c.history, xv, vel.empty() ? nullptr : vv, tangent_, sections_at(c, s, sec));
-    if (!c.result.active && !c.result.friction_evaluated) continue;
-    friction_evaluations_ += c.result.friction_evaluated;
+    const PairResult r =
+        evaluate_pair(c.type, c.law, c.lag, c.history, xv, vel.empty() ? nullptr : vv, tangent_, sections_at(c, s, sec));
+    if (!r.active && !r.friction_evaluated) continue;
+    friction_evaluations_ += r.friction_evaluated;
     // Internal force g = dE/dq = -(vertex force); tangent K = dg/dq = stiffness.
-    const Eigen::VectorXd grad = -c.result.force;
+    const Eigen::VectorXd grad = -r.force;
     // Implicit dynamics moves the velocities with the positions (dv/dx = gamma/(beta h)): the
     // dashpot's -df/dv belongs in the tangent, or Newton converges only linearly at large steps.
     const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> H =
-        c.result.stiffness + s.velocity_per_displacement * c.result.damping;
+        r.stiffness + s.velocity_per_displacement * r.damping;
     ContactGeometry::spread(c.stencil, s, grad.data(), sink.request().tangent ? H.data() : nullptr, f, K);
-    add_rotations(c, c.result, s, f, sink.request().tangent ? &K : nullptr);
-    sink.add_energy(0, c.result.energy);
+    add_rotations(c, r, s, f, sink.request().tangent ? &K : nullptr);
+    sink.add_energy(0, r.energy);
     sink.add(g, sink.request().force ? f.data() : nullptr, sink.request().tangent ? K.data() : nullptr);
   }
 }

@@ -71,7 +71,6 @@ class HertzCoulomb final : public ContactModel {
     bool rotations = false;
     double radius_a = 0, radius_b = 0;
     FrictionHistory history;  // at the step's beginning
-    PairResult result;  // the last evaluation
   };
 
   // The candidate's sections at a state (their lagged normals turned with the sections since the
