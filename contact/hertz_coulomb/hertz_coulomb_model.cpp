@@ -327,7 +327,8 @@ void HertzCoulomb::begin_step(const StateView& s, const StepContext& ctx) {
         for (int k = 0; k < c.nv; ++k) (k < na ? ta : tb) = std::max(k < na ? ta : tb, swept[c.vertices[k]]);
         travel = ta + tb;
       }
-      if (closest(type, xv).distance >= pl.offset + std::sqrt(3.0) * search_->skin() + travel) continue;
+      const ClosestPair nearest = closest(type, xv);
+      if (nearest.distance >= pl.offset + std::sqrt(3.0) * search_->skin() + travel) continue;
       c.stencil = geometry_.stencil(c.vertices.data(), c.nv);
       if (damping_.kind == Damping::Kind::restitution) {
         const int na = type == PairType::sheet_sheet ? 3 : 2;
@@ -336,7 +337,7 @@ void HertzCoulomb::begin_step(const StateView& s, const StepContext& ctx) {
         pl.effective_mass = ma > 0 && mb > 0 ? ma * mb / (ma + mb) : std::max(ma, mb);
       }
       c.law = pl;
-      c.lag = begin_pair_step(type, pl, xv, vel.empty() ? nullptr : vv);
+      c.lag = begin_pair_step(type, pl, xv, vel.empty() ? nullptr : vv, &nearest);
       // Beam vertices (one node with rotations) slip at their sections' surfaces.
       c.rotation_node.fill(-1);
       if (mu_.mu_s > 0 && s.q) {

@@ -119,25 +119,24 @@ PairLag begin_line_step(const PairLaw& law, const Vec3* x, const Vec3* v) {
   // capsule–sheet: R* is the capsule's radius (hertz.hpp).
   lag.sampling = capsule_sampling((x[1] - x[0]).norm(), law.effective_radius);
   double nearest = INFINITY;
-  // Not touching: the nearest sample's points, which the next step's carry-over starts from.
-  for_each_sample(lag.sampling, x, [&](const ClosestPair& p, double) {
+  LoadCentre centre;
+  // One pass over the samples (each is a point-triangle query).
+  for_each_sample(lag.sampling, x, [&](const ClosestPair& p, double w) {
+    // Not touching: the nearest sample's points, which the next step's carry-over starts from.
     if (p.distance > 0 && p.distance < nearest) {
       nearest = p.distance;
       lag.weights = p.c;
       lag.friction.normal = (p.point_a - p.point_b) / p.distance;
     }
-  });
-  LoadCentre centre;
-  for_each_sample(lag.sampling, x, [&](const ClosestPair& p, double w) {
     centre.add(p, w * law.k, w, law.effective_radius, law, v, 5);
   });
   centre.into(lag, 5);
   return lag;
 }
 
-PairLag begin_point_step(PairType type, const PairLaw& law, const Vec3* x, const Vec3* v) {
+// pair: closest(type, x).
+PairLag begin_point_step(PairType type, const PairLaw& law, const ClosestPair& pair, const Vec3* v) {
   const int n = pair_vertices(type);
-  const ClosestPair pair = closest(type, x);
   PairLag lag;
   lag.weights = pair.c;
   const double delta = law.offset - pair.distance;
@@ -154,15 +153,15 @@ PairLag begin_point_step(PairType type, const PairLaw& law, const Vec3* x, const
 
 // Capsule–capsule: the point law's lag where the pair crosses; else the load centre of the
 // point contact and the samples, weighted (1 - beta) and beta.
-PairLag begin_capsule_pair_step(const PairLaw& law, const Vec3* x, const Vec3* v) {
-  PairLag lag = begin_point_step(PairType::capsule_capsule, law, x, v);
+PairLag begin_capsule_pair_step(const PairLaw& law, const Vec3* x, const Vec3* v, const ClosestPair& pair) {
+  PairLag lag = begin_point_step(PairType::capsule_capsule, law, pair, v);
   lag.sampling = capsule_sampling((x[1] - x[0]).norm(), law.size_a);
   lag.sampling_b = capsule_sampling((x[3] - x[2]).norm(), law.size_b);
   const double beta = capsule_blend_value(x);
   if (beta == 0) return lag;
   LoadCentre centre;
   if (beta < 1)
-    centre.add(closest(PairType::capsule_capsule, x), law.k, 1.0, law.effective_radius, law, v, 4, 1.0 - beta);
+    centre.add(pair, law.k, 1.0, law.effective_radius, law, v, 4, 1.0 - beta);
   for_each_capsule_sample(lag, law, x, [&](const ClosestPair& p, double k, double w, double radius) {
     centre.add(p, k, w, radius, law, v, 4, beta);
   });
@@ -313,10 +312,11 @@ Vec3 relative_position(const PairLag& lag, const Vec3* x, int vertices) {
   return r;
 }
 
-PairLag begin_pair_step(PairType type, const PairLaw& law, const Vec3* x, const Vec3* v) {
+PairLag begin_pair_step(PairType type, const PairLaw& law, const Vec3* x, const Vec3* v, const ClosestPair* known) {
   if (type == PairType::capsule_sheet) return begin_line_step(law, x, v);
-  if (type == PairType::capsule_capsule) return begin_capsule_pair_step(law, x, v);
-  return begin_point_step(type, law, x, v);
+  const ClosestPair pair = known ? *known : closest(type, x);
+  if (type == PairType::capsule_capsule) return begin_capsule_pair_step(law, x, v, pair);
+  return begin_point_step(type, law, pair, v);
 }
 
 Sections pair_sections(PairType type, const PairLag& lag, double radius_a, double radius_b, const bool* rotates,

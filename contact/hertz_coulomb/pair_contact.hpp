@@ -59,8 +59,10 @@ struct PairLag {
   double line_stiffness = 0;  // sum of the touching samples' Hertz constants (the exact friction form's F_n(d))
 };
 
-// v: vertex velocities (may be null: no damping contribution).
-PairLag begin_pair_step(PairType type, const PairLaw& law, const Vec3* x, const Vec3* v);
+// v: vertex velocities (may be null: no damping contribution). known: closest(type, x) when the
+// caller has it already (may be null; a capsule–sheet pair uses its samples instead).
+PairLag begin_pair_step(PairType type, const PairLaw& law, const Vec3* x, const Vec3* v,
+                        const ClosestPair* known = nullptr);
 
 // carry_over (contact_law/friction.hpp) moves the spring's committed stretch onto the new
 // step's slip point and normal, with its length kept.
