@@ -261,6 +261,37 @@ void HertzCoulomb::add_rotations(const Candidate& c, const PairResult& r, const 
   }
 }
 
+namespace {
+
+// The row of a candidate in index_candidates: per pair type, per first primitive (a capsule, a
+// triangle for sheet-sheet).
+int candidate_row(PairType type, int a, int capsules) {
+  return type == PairType::capsule_capsule ? a : type == PairType::capsule_sheet ? capsules + a : 2 * capsules + a;
+}
+
+}  // namespace
+
+void HertzCoulomb::index_candidates() {
+  const int capsules = int(geometry_.segments().size());
+  const int rows = 2 * capsules + int(geometry_.triangles().size());
+  candidate_offset_.assign(rows + 1, 0);
+  for (const Candidate& c : candidates_) ++candidate_offset_[candidate_row(c.type, c.a, capsules) + 1];
+  for (int r = 0; r < rows; ++r) candidate_offset_[r + 1] += candidate_offset_[r];
+  candidate_order_.resize(candidates_.size());
+  std::vector<int> fill(candidate_offset_.begin(), candidate_offset_.end() - 1);
+  for (int k = 0; k < int(candidates_.size()); ++k)
+    candidate_order_[fill[candidate_row(candidates_[k].type, candidates_[k].a, capsules)]++] = k;
+}
+
+VertexStencil HertzCoulomb::pair_stencil(PairType type, int a, int b, const int* vertices, int count) {
+  const int row = candidate_row(type, a, int(geometry_.segments().size()));
+  for (int k = candidate_offset_[row]; k < candidate_offset_[row + 1]; ++k) {
+    Candidate& c = candidates_[candidate_order_[k]];
+    if (c.b == b && !c.stencil.nodes.empty()) return std::move(c.stencil);
+  }
+  return geometry_.stencil(vertices, count);
+}
+
 void HertzCoulomb::begin_step(const StateView& s, const StepContext& ctx) {
   if (!masses_known_ && damping_.kind == Damping::Kind::restitution) node_masses(s);
   geometry_.refresh(s);
@@ -289,7 +320,10 @@ void HertzCoulomb::begin_step(const StateView& s, const StepContext& ctx) {
     search_->search(x, x);
   }
   x_begin_ = x;
+  index_candidates();
   std::vector<Candidate> next;
+  next.reserve(search_->pairs(PairType::capsule_capsule).size() + search_->pairs(PairType::capsule_sheet).size() +
+               search_->pairs(PairType::sheet_sheet).size());
   const auto& segs = geometry_.segments();
   const auto& tris = geometry_.triangles();
   for (PairType type : {PairType::capsule_capsule, PairType::capsule_sheet, PairType::sheet_sheet})
@@ -329,7 +363,7 @@ void HertzCoulomb::begin_step(const StateView& s, const StepContext& ctx) {
       }
       const ClosestPair nearest = closest(type, xv);
       if (nearest.distance >= pl.offset + std::sqrt(3.0) * search_->skin() + travel) continue;
-      c.stencil = geometry_.stencil(c.vertices.data(), c.nv);
+      c.stencil = pair_stencil(type, i, j, c.vertices.data(), c.nv);
       if (damping_.kind == Damping::Kind::restitution) {
         const int na = type == PairType::sheet_sheet ? 3 : 2;
         double ma = 0, mb = 0;

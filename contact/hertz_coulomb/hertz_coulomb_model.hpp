@@ -82,6 +82,11 @@ class HertzCoulomb final : public ContactModel {
   // The pair results at a state, without touching the trial data (for records and quantities).
   std::vector<PairResult> results_at(const StateView& s) const;
   std::vector<Vec3> vertex_positions(const double* node_positions) const;
+  // A pair's stencil depends on its vertices only: a candidate of the last step keeps its own
+  // (moved out of candidates_), a new one computes it. index_candidates lists candidates_ by
+  // (type, first primitive) for the lookup.
+  void index_candidates();
+  VertexStencil pair_stencil(PairType type, int a, int b, const int* vertices, int count);
   void build_search();  // the candidate search over the geometry's primitives
   std::vector<std::array<int, 2>> segment_nodes() const;
   std::vector<Vec3> vertex_velocities(const StateView& s) const;
@@ -121,6 +126,7 @@ class HertzCoulomb final : public ContactModel {
   bool masses_known_ = false;
 
   std::vector<Candidate> candidates_;
+  std::vector<int> candidate_offset_, candidate_order_;  // index_candidates: per (type, a), into candidates_
   CouplingList couplings_;
   std::uint64_t version_ = 0;
   std::map<Key, Committed> committed_;
