@@ -361,8 +361,10 @@ void HertzCoulomb::begin_step(const StateView& s, const StepContext& ctx) {
         for (int k = 0; k < c.nv; ++k) (k < na ? ta : tb) = std::max(k < na ? ta : tb, swept[c.vertices[k]]);
         travel = ta + tb;
       }
+      const double reach = pl.offset + std::sqrt(3.0) * search_->skin() + travel;
+      if (certainly_farther(type, xv, reach)) continue;
       const ClosestPair nearest = closest(type, xv);
-      if (nearest.distance >= pl.offset + std::sqrt(3.0) * search_->skin() + travel) continue;
+      if (nearest.distance >= reach) continue;
       c.stencil = pair_stencil(type, i, j, c.vertices.data(), c.nv);
       if (damping_.kind == Damping::Kind::restitution) {
         const int na = type == PairType::sheet_sheet ? 3 : 2;

@@ -348,6 +348,28 @@ double distance_lower_bound(PairType type, const Vec3* x) {
 
 bool may_touch(PairType type, const Vec3* x, double offset) { return distance_lower_bound(type, x) < offset; }
 
+bool certainly_farther(PairType type, const Vec3* x, double reach) {
+  const int n = pair_vertices(type), na = type == PairType::sheet_sheet ? 3 : 2;
+  Vec3 ca = Vec3::Zero(), cb = Vec3::Zero();
+  for (int k = 0; k < na; ++k) ca += x[k];
+  for (int k = na; k < n; ++k) cb += x[k];
+  ca /= na;
+  cb /= n - na;
+  const double length = (cb - ca).norm();
+  if (!(length > 0)) return false;
+  const Vec3 axis = (cb - ca) / length;
+  double a_max = -INFINITY, b_min = INFINITY, size = 0;
+  for (int k = 0; k < n; ++k) {
+    const double p = axis.dot(x[k] - ca);
+    if (k < na) a_max = std::max(a_max, p);
+    else b_min = std::min(b_min, p);
+    size = std::max(size, (x[k] - ca).norm());
+  }
+  // Rounding, here and in the exact distance, is far below this margin.
+  const double margin = 1e-9 * (size + ca.norm());
+  return b_min - a_max > reach + margin;
+}
+
 PairResult evaluate_pair(PairType type, const PairLaw& law, const PairLag& lag, const FrictionHistory& history,
                          const Vec3* x, const Vec3* v, FrictionTangent tangent, const SectionPoint* sections) {
   const int n = pair_vertices(type), dofs = 3 * n;

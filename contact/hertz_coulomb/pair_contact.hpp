@@ -116,5 +116,10 @@ PairResult evaluate_pair(PairType type, const PairLaw& law, const PairLag& lag, 
 // than the contact offset, so the pair cannot touch and the exact distance is not needed.
 bool may_touch(PairType type, const Vec3* x, double offset);
 double distance_lower_bound(PairType type, const Vec3* x);
+// Cheaper than the exact distance, for the far candidates: true only when the two primitives
+// are certainly farther apart than reach, their vertices' projections on the line through
+// their centroids being separated by more (a lower bound of the distance of convex sets) with a
+// margin for rounding; so whenever it is true, closest(type, x).distance > reach as well.
+bool certainly_farther(PairType type, const Vec3* x, double reach);
 
 }  // namespace tendril::hertz_coulomb

@@ -3,6 +3,7 @@
 // matches differences of the force, forces balance, and friction carried over between steps
 // lets a capsule slide along another with the dissipation of Coulomb's law.
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -143,6 +144,29 @@ TEST(PairContact, FarPairsAreRejectedBeforeTheExactDistance) {
   EXPECT_NEAR(hc::distance_lower_bound(PairType::capsule_capsule, x), 1.0, 1e-15);
   EXPECT_FALSE(hc::may_touch(PairType::capsule_capsule, x, 0.99));
   EXPECT_TRUE(hc::may_touch(PairType::capsule_capsule, x, 1.01));
+}
+
+TEST(PairContact, CertainlyFartherOnlyWhenTheExactDistanceIsFarther) {
+  // Random pairs of each type, a unit apart on average: whenever the bound says farther than
+  // reach, so does the exact distance, and it does say so for some of the far pairs.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (PairType type : {PairType::capsule_capsule, PairType::capsule_sheet, PairType::sheet_sheet}) {
+    const int n = hc::pair_vertices(type), na = type == PairType::sheet_sheet ? 3 : 2;
+    int far = 0, caught = 0;
+    for (int trial = 0; trial < 20000; ++trial) {
+      Vec3 x[hc::max_pair_vertices];
+      const Vec3 shift(u(rng), u(rng), u(rng));
+      for (int k = 0; k < n; ++k) x[k] = 0.5 * Vec3(u(rng), u(rng), u(rng)) + (k < na ? Vec3::Zero() : Vec3(2 * shift));
+      const double reach = 0.5 * (u(rng) + 1.0);
+      const double d = hc::closest(type, x).distance;
+      const bool farther = hc::certainly_farther(type, x, reach);
+      if (farther) { EXPECT_GT(d, reach) << int(type) << " trial " << trial; }
+      far += d > reach;
+      caught += farther;
+    }
+    EXPECT_GT(caught, far / 4) << int(type);
+  }
 }
 
 TEST(PairContact, NoFrictionCodeWithoutFriction) {
