@@ -283,13 +283,25 @@ void HertzCoulomb::index_candidates() {
     candidate_order_[fill[candidate_row(candidates_[k].type, candidates_[k].a, capsules)]++] = k;
 }
 
-VertexStencil HertzCoulomb::pair_stencil(PairType type, int a, int b, const int* vertices, int count) {
+int HertzCoulomb::last_candidate(PairType type, int a, int b) {
+  if (candidate_offset_.empty()) index_candidates();
   const int row = candidate_row(type, a, int(geometry_.segments().size()));
   for (int k = candidate_offset_[row]; k < candidate_offset_[row + 1]; ++k) {
-    Candidate& c = candidates_[candidate_order_[k]];
-    if (c.b == b && !c.stencil.nodes.empty()) return std::move(c.stencil);
+    const Candidate& c = candidates_[candidate_order_[k]];
+    if (c.b == b) return candidate_order_[k];
   }
-  return geometry_.stencil(vertices, count);
+  return -1;
+}
+
+VertexStencil HertzCoulomb::pair_stencil(PairType type, int a, int b, const int* vertices, int count, std::size_t& next) {
+  // While the search only refits its trees, it lists the pairs that persist in the last step's
+  // order: the one after the last found is tried first.
+  const bool in_order =
+      next < candidates_.size() && candidates_[next].type == type && candidates_[next].a == a && candidates_[next].b == b;
+  const int k = in_order ? int(next) : last_candidate(type, a, b);
+  if (k < 0 || candidates_[k].stencil.nodes.empty()) return geometry_.stencil(vertices, count);
+  next = std::size_t(k) + 1;
+  return std::move(candidates_[k].stencil);
 }
 
 void HertzCoulomb::begin_step(const StateView& s, const StepContext& ctx) {
@@ -320,7 +332,8 @@ void HertzCoulomb::begin_step(const StateView& s, const StepContext& ctx) {
     search_->search(x, x);
   }
   x_begin_ = x;
-  index_candidates();
+  candidate_offset_.clear();  // indexed when a pair is not found in order (pair_stencil)
+  std::size_t in_order = 0;
   std::vector<Candidate> next;
   next.reserve(search_->pairs(PairType::capsule_capsule).size() + search_->pairs(PairType::capsule_sheet).size() +
                search_->pairs(PairType::sheet_sheet).size());
@@ -365,7 +378,7 @@ void HertzCoulomb::begin_step(const StateView& s, const StepContext& ctx) {
       if (certainly_farther(type, xv, reach)) continue;
       const ClosestPair nearest = closest(type, xv);
       if (nearest.distance >= reach) continue;
-      c.stencil = pair_stencil(type, i, j, c.vertices.data(), c.nv);
+      c.stencil = pair_stencil(type, i, j, c.vertices.data(), c.nv, in_order);
       if (damping_.kind == Damping::Kind::restitution) {
         const int na = type == PairType::sheet_sheet ? 3 : 2;
         double ma = 0, mb = 0;

@@ -83,10 +83,12 @@ class HertzCoulomb final : public ContactModel {
   std::vector<PairResult> results_at(const StateView& s) const;
   std::vector<Vec3> vertex_positions(const double* node_positions) const;
   // A pair's stencil depends on its vertices only: a candidate of the last step keeps its own
-  // (moved out of candidates_), a new one computes it. index_candidates lists candidates_ by
-  // (type, first primitive) for the lookup.
+  // (moved out of candidates_), a new one computes it. next: where in candidates_ to look first.
+  VertexStencil pair_stencil(PairType type, int a, int b, const int* vertices, int count, std::size_t& next);
+  // The pair's index in candidates_ (-1: none), through a list of candidates_ by (type, first
+  // primitive) that index_candidates makes.
+  int last_candidate(PairType type, int a, int b);
   void index_candidates();
-  VertexStencil pair_stencil(PairType type, int a, int b, const int* vertices, int count);
   void build_search();  // the candidate search over the geometry's primitives
   std::vector<std::array<int, 2>> segment_nodes() const;
   std::vector<Vec3> vertex_velocities(const StateView& s) const;
