@@ -334,7 +334,8 @@ void HertzCoulomb::begin_step(const StateView& s, const StepContext& ctx) {
   x_begin_ = x;
   candidate_offset_.clear();  // indexed when a pair is not found in order (pair_stencil)
   std::size_t in_order = 0;
-  std::vector<Candidate> next;
+  std::vector<Candidate>& next = spare_candidates_;  // its storage is reused, not reallocated
+  next.clear();
   next.reserve(search_->pairs(PairType::capsule_capsule).size() + search_->pairs(PairType::capsule_sheet).size() +
                search_->pairs(PairType::sheet_sheet).size());
   const auto& segs = geometry_.segments();
@@ -408,7 +409,7 @@ void HertzCoulomb::begin_step(const StateView& s, const StepContext& ctx) {
   bool same = next.size() == candidates_.size();
   for (std::size_t k = 0; same && k < next.size(); ++k)
     same = next[k].type == candidates_[k].type && next[k].a == candidates_[k].a && next[k].b == candidates_[k].b;
-  candidates_ = std::move(next);
+  candidates_.swap(next);
   if (!same) {
     couplings_.clear();
     for (const auto& c : candidates_) couplings_.add(c.stencil.nodes.data(), int(c.stencil.nodes.size()));

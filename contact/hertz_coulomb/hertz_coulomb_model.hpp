@@ -128,6 +128,7 @@ class HertzCoulomb final : public ContactModel {
   bool masses_known_ = false;
 
   std::vector<Candidate> candidates_;
+  std::vector<Candidate> spare_candidates_;  // the last step's list before, kept for its storage
   std::vector<int> candidate_offset_, candidate_order_;  // index_candidates: per (type, a), into candidates_
   CouplingList couplings_;
   std::uint64_t version_ = 0;
