@@ -261,6 +261,49 @@ void HertzCoulomb::add_rotations(const Candidate& c, const PairResult& r, const 
   }
 }
 
+namespace {
+
+// The row of a candidate in index_candidates: per pair type, per first primitive (a capsule, a
+// triangle for sheet-sheet).
+int candidate_row(PairType type, int a, int capsules) {
+  return type == PairType::capsule_capsule ? a : type == PairType::capsule_sheet ? capsules + a : 2 * capsules + a;
+}
+
+}  // namespace
+
+void HertzCoulomb::index_candidates() {
+  const int capsules = int(geometry_.segments().size());
+  const int rows = 2 * capsules + int(geometry_.triangles().size());
+  candidate_offset_.assign(rows + 1, 0);
+  for (const Candidate& c : candidates_) ++candidate_offset_[candidate_row(c.type, c.a, capsules) + 1];
+  for (int r = 0; r < rows; ++r) candidate_offset_[r + 1] += candidate_offset_[r];
+  candidate_order_.resize(candidates_.size());
+  std::vector<int> fill(candidate_offset_.begin(), candidate_offset_.end() - 1);
+  for (int k = 0; k < int(candidates_.size()); ++k)
+    candidate_order_[fill[candidate_row(candidates_[k].type, candidates_[k].a, capsules)]++] = k;
+}
+
+int HertzCoulomb::last_candidate(PairType type, int a, int b) {
+  if (candidate_offset_.empty()) index_candidates();
+  const int row = candidate_row(type, a, int(geometry_.segments().size()));
+  for (int k = candidate_offset_[row]; k < candidate_offset_[row + 1]; ++k) {
+    const Candidate& c = candidates_[candidate_order_[k]];
+    if (c.b == b) return candidate_order_[k];
+  }
+  return -1;
+}
+
+VertexStencil HertzCoulomb::pair_stencil(PairType type, int a, int b, const int* vertices, int count, std::size_t& next) {
+  // While the search only refits its trees, it lists the pairs that persist in the last step's
+  // order: the one after the last found is tried first.
+  const bool in_order =
+      next < candidates_.size() && candidates_[next].type == type && candidates_[next].a == a && candidates_[next].b == b;
+  const int k = in_order ? int(next) : last_candidate(type, a, b);
+  if (k < 0 || candidates_[k].stencil.nodes.empty()) return geometry_.stencil(vertices, count);
+  next = std::size_t(k) + 1;
+  return std::move(candidates_[k].stencil);
+}
+
 void HertzCoulomb::begin_step(const StateView& s, const StepContext& ctx) {
   if (!masses_known_ && damping_.kind == Damping::Kind::restitution) node_masses(s);
   geometry_.refresh(s);
@@ -289,7 +332,12 @@ void HertzCoulomb::begin_step(const StateView& s, const StepContext& ctx) {
     search_->search(x, x);
   }
   x_begin_ = x;
-  std::vector<Candidate> next;
+  candidate_offset_.clear();  // indexed when a pair is not found in order (pair_stencil)
+  std::size_t in_order = 0;
+  std::vector<Candidate>& next = spare_candidates_;  // its storage is reused, not reallocated
+  next.clear();
+  next.reserve(search_->pairs(PairType::capsule_capsule).size() + search_->pairs(PairType::capsule_sheet).size() +
+               search_->pairs(PairType::sheet_sheet).size());
   const auto& segs = geometry_.segments();
   const auto& tris = geometry_.triangles();
   for (PairType type : {PairType::capsule_capsule, PairType::capsule_sheet, PairType::sheet_sheet})
@@ -327,8 +375,11 @@ void HertzCoulomb::begin_step(const StateView& s, const StepContext& ctx) {
         for (int k = 0; k < c.nv; ++k) (k < na ? ta : tb) = std::max(k < na ? ta : tb, swept[c.vertices[k]]);
         travel = ta + tb;
       }
-      if (closest(type, xv).distance >= pl.offset + std::sqrt(3.0) * search_->skin() + travel) continue;
-      c.stencil = geometry_.stencil(c.vertices.data(), c.nv);
+      const double reach = pl.offset + std::sqrt(3.0) * search_->skin() + travel;
+      if (certainly_farther(type, xv, reach)) continue;
+      const ClosestPair nearest = closest(type, xv);
+      if (nearest.distance >= reach) continue;
+      c.stencil = pair_stencil(type, i, j, c.vertices.data(), c.nv, in_order);
       if (damping_.kind == Damping::Kind::restitution) {
         const int na = type == PairType::sheet_sheet ? 3 : 2;
         double ma = 0, mb = 0;
@@ -336,7 +387,7 @@ void HertzCoulomb::begin_step(const StateView& s, const StepContext& ctx) {
         pl.effective_mass = ma > 0 && mb > 0 ? ma * mb / (ma + mb) : std::max(ma, mb);
       }
       c.law = pl;
-      c.lag = begin_pair_step(type, pl, xv, vel.empty() ? nullptr : vv);
+      c.lag = begin_pair_step(type, pl, xv, vel.empty() ? nullptr : vv, &nearest);
       // Beam vertices (one node with rotations) slip at their sections' surfaces.
       c.rotation_node.fill(-1);
       if (mu_.mu_s > 0 && s.q) {
@@ -358,7 +409,7 @@ void HertzCoulomb::begin_step(const StateView& s, const StepContext& ctx) {
   bool same = next.size() == candidates_.size();
   for (std::size_t k = 0; same && k < next.size(); ++k)
     same = next[k].type == candidates_[k].type && next[k].a == candidates_[k].a && next[k].b == candidates_[k].b;
-  candidates_ = std::move(next);
+  candidates_.swap(next);
   if (!same) {
     couplings_.clear();
     for (const auto& c : candidates_) couplings_.add(c.stencil.nodes.data(), int(c.stencil.nodes.size()));
@@ -395,22 +446,23 @@ void HertzCoulomb::evaluate(const StateView& s, LocalSink& sink) {
   const std::vector<Vec3> vel = vertex_velocities(s);
   std::vector<double> f, K;
   for (int g = 0; g < int(candidates_.size()); ++g) {
-    Candidate& c = candidates_[g];
+    const Candidate& c = candidates_[g];
     Vec3 xv[max_pair_vertices], vv[max_pair_vertices];
     for (int k = 0; k < c.nv; ++k) xv[k] = x[c.vertices[k]], vv[k] = vel.empty() ? Vec3::Zero() : vel[c.vertices[k]];
     Sections sec;
-    c.result = evaluate_pair(c.type, c.law, c.lag, c.history, xv, vel.empty() ? nullptr : vv, tangent_, sections_at(c, s, sec));
-    if (!c.result.active && !c.result.friction_evaluated) continue;
-    friction_evaluations_ += c.result.friction_evaluated;
+    const PairResult r =
+        evaluate_pair(c.type, c.law, c.lag, c.history, xv, vel.empty() ? nullptr : vv, tangent_, sections_at(c, s, sec));
+    if (!r.active && !r.friction_evaluated) continue;
+    friction_evaluations_ += r.friction_evaluated;
     // Internal force g = dE/dq = -(vertex force); tangent K = dg/dq = stiffness.
-    const Eigen::VectorXd grad = -c.result.force;
+    const Eigen::VectorXd grad = -r.force;
     // Implicit dynamics moves the velocities with the positions (dv/dx = gamma/(beta h)): the
     // dashpot's -df/dv belongs in the tangent, or Newton converges only linearly at large steps.
     const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> H =
-        c.result.stiffness + s.velocity_per_displacement * c.result.damping;
+        r.stiffness + s.velocity_per_displacement * r.damping;
     ContactGeometry::spread(c.stencil, s, grad.data(), sink.request().tangent ? H.data() : nullptr, f, K);
-    add_rotations(c, c.result, s, f, sink.request().tangent ? &K : nullptr);
-    sink.add_energy(0, c.result.energy);
+    add_rotations(c, r, s, f, sink.request().tangent ? &K : nullptr);
+    sink.add_energy(0, r.energy);
     sink.add(g, sink.request().force ? f.data() : nullptr, sink.request().tangent ? K.data() : nullptr);
   }
 }

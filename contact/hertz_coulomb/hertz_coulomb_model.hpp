@@ -71,7 +71,6 @@ class HertzCoulomb final : public ContactModel {
     bool rotations = false;
     double radius_a = 0, radius_b = 0;
     FrictionHistory history;  // at the step's beginning
-    PairResult result;  // the last evaluation
   };
 
   // The candidate's sections at a state (their lagged normals turned with the sections since the
@@ -83,6 +82,13 @@ class HertzCoulomb final : public ContactModel {
   // The pair results at a state, without touching the trial data (for records and quantities).
   std::vector<PairResult> results_at(const StateView& s) const;
   std::vector<Vec3> vertex_positions(const double* node_positions) const;
+  // A pair's stencil depends on its vertices only: a candidate of the last step keeps its own
+  // (moved out of candidates_), a new one computes it. next: where in candidates_ to look first.
+  VertexStencil pair_stencil(PairType type, int a, int b, const int* vertices, int count, std::size_t& next);
+  // The pair's index in candidates_ (-1: none), through a list of candidates_ by (type, first
+  // primitive) that index_candidates makes.
+  int last_candidate(PairType type, int a, int b);
+  void index_candidates();
   void build_search();  // the candidate search over the geometry's primitives
   std::vector<std::array<int, 2>> segment_nodes() const;
   std::vector<Vec3> vertex_velocities(const StateView& s) const;
@@ -122,6 +128,8 @@ class HertzCoulomb final : public ContactModel {
   bool masses_known_ = false;
 
   std::vector<Candidate> candidates_;
+  std::vector<Candidate> spare_candidates_;  // the last step's list before, kept for its storage
+  std::vector<int> candidate_offset_, candidate_order_;  // index_candidates: per (type, a), into candidates_
   CouplingList couplings_;
   std::uint64_t version_ = 0;
   std::map<Key, Committed> committed_;

@@ -59,8 +59,10 @@ struct PairLag {
   double line_stiffness = 0;  // sum of the touching samples' Hertz constants (the exact friction form's F_n(d))
 };
 
-// v: vertex velocities (may be null: no damping contribution).
-PairLag begin_pair_step(PairType type, const PairLaw& law, const Vec3* x, const Vec3* v);
+// v: vertex velocities (may be null: no damping contribution). known: closest(type, x) when the
+// caller has it already (may be null; a capsule–sheet pair uses its samples instead).
+PairLag begin_pair_step(PairType type, const PairLaw& law, const Vec3* x, const Vec3* v,
+                        const ClosestPair* known = nullptr);
 
 // carry_over (contact_law/friction.hpp) moves the spring's committed stretch onto the new
 // step's slip point and normal, with its length kept.
@@ -114,5 +116,10 @@ PairResult evaluate_pair(PairType type, const PairLaw& law, const PairLag& lag, 
 // than the contact offset, so the pair cannot touch and the exact distance is not needed.
 bool may_touch(PairType type, const Vec3* x, double offset);
 double distance_lower_bound(PairType type, const Vec3* x);
+// Cheaper than the exact distance, for the far candidates: true only when the two primitives
+// are certainly farther apart than reach, their vertices' projections on the line through
+// their centroids being separated by more (a lower bound of the distance of convex sets) with a
+// margin for rounding; so whenever it is true, closest(type, x).distance > reach as well.
+bool certainly_farther(PairType type, const Vec3* x, double reach);
 
 }  // namespace tendril::hertz_coulomb
