@@ -335,6 +335,8 @@ StepResult NewmarkStep::solve(const State& s0, double h) {
   std::vector<double> r, d;
   double last_correction = 0.0, r_previous = 0.0;
   int halvings = 0;  // of the last correction, by the line search
+  double r_best = INFINITY;
+  int stalled = 0;  // iterations in a row, within floor_band x tolerance, that did not halve the residual
   using Tangent = NewmarkSettings::Tangent;
   const bool reuse = s_.tangent == Tangent::Reuse, krylov = s_.tangent == Tangent::Krylov;
   for (int k = 0;; ++k) {
@@ -365,7 +367,18 @@ StepResult NewmarkStep::solve(const State& s0, double h) {
     // positions, the residual (~ ulp(x) / (beta h^2) M) cannot fall further.
     const bool increment_ok =
         k > 0 && (last_correction <= s_.increment_tolerance * norm(total) || last_correction <= roundoff_floor());
-    if (residual_ok || increment_ok) break;
+    // The residual's round-off floor: positions are rounded to ulp(x), and the filament's axial
+    // force EA/L ulp(x) alone is ~1e-12 N at the paper's size, at 1e-8 of a 1e-4 N force scale.
+    // There the residual wanders instead of falling; within floor_band times the tolerance, two
+    // iterations in a row that do not halve it are as converged as the arithmetic allows.
+    constexpr double floor_band = 100.0;
+    if (k > 0 && res.residual_norm <= floor_band * s_.tolerance * scale)
+      stalled = res.residual_norm > 0.5 * r_best ? stalled + 1 : 0;
+    r_best = std::min(r_best, res.residual_norm);
+    const bool floor_ok = stalled >= 2;
+    if (floor_ok && s_.log_newton)
+      run_.log("newmark: t = " + format_number(s0.t + h) + " converged at the residual's round-off floor");
+    if (residual_ok || increment_ok || floor_ok) break;
     if (k == s_.max_iterations) {
       res.failure = "no convergence in " + std::to_string(k) + " Newton iterations (residual " +
                     format_number(res.residual_norm) + ", force scale " + format_number(scale) + ")";
