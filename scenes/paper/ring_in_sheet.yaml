@@ -5,9 +5,10 @@
 # numbers; everything else follows from them.
 #   tendril check scenes/paper/ring_in_sheet.yaml --set sigma=30 --set mu=0.5
 #   tendril run   scenes/paper/ring_in_sheet.yaml --set seed=2 --out out/sheet_s2
-# Cost: steps of 1e-3 s and more after the start, a GMRES solve per Newton iteration. On a
-# level-3 sheet growth to l = 3.2 (first self-contact at l = 2.71) took 2309 steps and 20 min
-# with full Newton (scenes/paper/README.md).
+# Cost: steps of 1e-3 s and more after the start, a GMRES solve per Newton iteration. With these
+# defaults (level 4) growth to l = 3.2 took 1927 steps and 44 min on 2 shared cores, through the
+# snap out of the plane at l = 2.03 and first self-contact at l = 2.7255 (scenes/paper/README.md);
+# the paper's size (level 5, 4000 elements) about 8.5 s per step.
 scene: {name: ring-in-sheet, description: "the paper's ring filament growing in a closed elastic sheet"}
 
 parameters:
