@@ -9,11 +9,12 @@
 # The sheet is meshed a little larger than R so that its Loop limit surface (which lies inside
 # the control net, by 0.0231 R 4^(2 - level)) has radius R.
 #
-# Status: the load-controlled path stops converging shortly after first contact with the sheet
-# (l = 1.0086 on a level-3 sheet: Newton stagnates at a residual of ~1e-4 of the load), so
-# l_end is set below that; growth to the ring's first self-contact does not run yet.
-# Measured: first sheet contact between l = 1.0006 and 1.0014; about 50 s of CPU per growth step
-# (the ring's tangent is indefinite, so the simplicial LDL^T factorization runs), 30 steps.
+# Status: since the capsule-sheet law became a line contact the static path runs through first
+# contact with the sheet (level 3 to l = 1.05: 54 steps, 320 Newton iterations, 90 s of CPU),
+# but not to the ring's first self-contact: at l = 2.03 the ring snaps out of its plane, which
+# a load-controlled path cannot follow. Growth to first self-contact and past it runs with
+# newmark in scenes/paper/ring_in_sheet.yaml (the same setup in the paper's numbers; level 4:
+# first self-contact at l = 2.7255, to l = 3.2 in 44 min, scenes/paper/README.md).
 # Details and causes: scenes/README.md.
 #   tendril run scenes/ring_in_sheet.yaml            # out/ring_in_sheet
 scene: {name: ring-in-sheet, description: "the paper's ring filament growing inside a closed elastic sheet"}
