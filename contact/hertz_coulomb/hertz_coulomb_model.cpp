@@ -49,6 +49,9 @@ HertzCoulomb::HertzCoulomb(const InteractionArgs& a) : bodies_(a.bodies), geomet
   selection_ = pair_selection(p);
   if (p.has("skin")) skin_ = p.real("skin");
   if (p.has("skin_max")) skin_max_ = p.real("skin_max");
+  if (skin_ >= 0 && skin_max_ >= 0 && skin_max_ < skin_)
+    throw InputError(p.where("skin_max"), "skin_max (" + std::to_string(skin_max_) + " m) is smaller than skin (" +
+                                              std::to_string(skin_) + " m)");
   if (p.has("self_exclusion.arclength")) exclusion_arclength_ = p.real("self_exclusion.arclength");
   exclusion_rings_ = int(p.integer("self_exclusion.rings"));
   if (p.has("self_exclusion.distance")) exclusion_distance_ = p.real("self_exclusion.distance");
@@ -79,8 +82,8 @@ void HertzCoulomb::build_search() {
   const double arclength = exclusion_arclength_ >= 0 ? exclusion_arclength_ : 4 * max_radius;
   base_skin_ = skin;
   if (skin_max_ >= 0 && skin_max_ < base_skin_)
-    throw Error("hertz_coulomb: skin_max (" + std::to_string(skin_max_) + " m) is smaller than the skin (" +
-                std::to_string(base_skin_) + " m)");
+    throw Error("hertz_coulomb: skin_max (" + std::to_string(skin_max_) + " m) is smaller than the default skin, half the "
+                "smallest radius or half thickness (" + std::to_string(base_skin_) + " m): give skin too, or a larger skin_max");
   if (skin_now_ < 0) skin_now_ = base_skin_;  // kept across a layout change
   search_ = std::make_unique<CandidateSearch>(std::move(capsules), std::move(sheets), selection_, skin);
   const int rings = exclusion_rings_;

@@ -1,3 +1,5 @@
+#include <string>
+
 #include <tendril/plugin.hpp>
 
 #include "hertz_coulomb_model.hpp"
@@ -103,8 +105,9 @@ interactions:
   - {type: hertz_coulomb, material: {E: [1.0e7], nu: [0.3]}, friction: {mu_s: 0.5}}
 )", 5e-3, false});
   // Two beams side by side, 6.3 degrees apart: inside the blend of the point and line laws
-  // (capsule_pair.hpp), its torque included; several of the line law's samples touch.
-  r.add_sample("hertz_coulomb", {"side_by_side_beams", R"(
+  // (capsule_pair.hpp), its torque included; several of the line law's samples touch. Without
+  // and with stick friction at the blended laws' load centre.
+  const std::string side_by_side = R"(
 bodies:
   - name: a
     element: reissner_beam
@@ -117,25 +120,14 @@ bodies:
     material: {E: 1.0e7, nu: 0.3}
     section: {r: 0.05}
 interactions:
-  - {type: hertz_coulomb, material: {E: [1.0e7], nu: [0.3]}}
-)", 5e-3});
-  // The same with stick friction at the blended laws' load centre.
-  r.add_sample("hertz_coulomb", {"side_by_side_beams_friction", R"(
-bodies:
-  - name: a
-    element: reissner_beam
-    mesh: {generator: explicit, nodes: [[-0.5, -0.05, 0], [0.5, 0.05, 0]], cells: [[0, 1]]}
-    material: {E: 1.0e7, nu: 0.3}
-    section: {r: 0.05}
-  - name: b
-    element: reissner_beam
-    mesh: {generator: explicit, nodes: [[-0.5, 0.005, 0.09], [0.5, -0.005, 0.09]], cells: [[0, 1]]}
-    material: {E: 1.0e7, nu: 0.3}
-    section: {r: 0.05}
-interactions:
-  - {type: hertz_coulomb, material: {E: [1.0e7], nu: [0.3]}, friction: {mu_s: 0.5}}
-)", 5e-3, false});
-  // The same with the exact (non-symmetric) friction tangent.
+)";
+  r.add_sample("hertz_coulomb", {"side_by_side_beams",
+                                 side_by_side + "  - {type: hertz_coulomb, material: {E: [1.0e7], nu: [0.3]}}\n", 5e-3});
+  r.add_sample("hertz_coulomb",
+               {"side_by_side_beams_friction",
+                side_by_side + "  - {type: hertz_coulomb, material: {E: [1.0e7], nu: [0.3]}, friction: {mu_s: 0.5}}\n", 5e-3,
+                false});
+  // The crossed beams with the exact (non-symmetric) friction tangent.
   r.add_sample("hertz_coulomb", {"crossed_beams_exact_friction", R"(
 bodies:
   - name: a

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "capsule_line.hpp"
+#include "load_continuity.hpp"
 #include "pair_contact.hpp"
 
 namespace hc = tendril::hertz_coulomb;
@@ -86,11 +87,5 @@ TEST(CapsuleLine, TheLoadMovesContinuouslyBetweenTheEndsThroughParallel) {
   const double L = 3 * r, z = r + h / 2 - 0.02 * r;
   auto end_force = [&](double t) { return evaluate(capsule_over_sheet(L, z - t * L / 2, z + t * L / 2)).force(2); };
   const double F = end_force(0);
-  double last = 0;
-  for (double t : {4e-4, 2e-4, 1e-4}) {
-    const double jump = std::abs(end_force(t) - end_force(-t));
-    EXPECT_LT(jump, 0.2 * F);
-    if (last > 0) { EXPECT_NEAR(last / jump, 2.0, 0.05); }
-    last = jump;
-  }
+  hc_test::expect_end_force_continuous_through_parallel(end_force, F);
 }

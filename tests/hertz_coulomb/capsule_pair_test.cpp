@@ -10,6 +10,7 @@
 
 #include "capsule_pair.hpp"
 #include "finite_difference.hpp"
+#include "load_continuity.hpp"
 #include "pair_contact.hpp"
 
 namespace hc = tendril::hertz_coulomb;
@@ -146,11 +147,5 @@ TEST(CapsulePair, TheLoadMovesContinuouslyBetweenTheEndsThroughParallel) {
   auto end_force = [&](double t) { return evaluate(pair_at(L, z, 0.0, t)).force(2); };
   const double F = end_force(0);
   ASSERT_GT(F, 0);
-  double last = 0;
-  for (double t : {4e-4, 2e-4, 1e-4}) {
-    const double jump = std::abs(end_force(t) - end_force(-t));
-    EXPECT_LT(jump, 0.2 * F);
-    if (last > 0) { EXPECT_NEAR(last / jump, 2.0, 0.05); }
-    last = jump;
-  }
+  hc_test::expect_end_force_continuous_through_parallel(end_force, F);
 }

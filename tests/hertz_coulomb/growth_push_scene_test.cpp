@@ -19,24 +19,14 @@
 
 #include <tendril_test/recording_run.hpp>
 
+#include "paper_sheet_patch.hpp"
+
 namespace {
 
 constexpr double r = 0.0005, h = 0.0005, v = 1.0 * 0.01 * 3;  // lambda R_f l_end
 
 std::string scene(const std::string& admissibility) {
-  return R"(
-bodies:
-  - name: sheet
-    element: loop_shell
-    mesh: {generator: rectangle, size: [0.02, 0.02], elements: [8, 8], origin: [-0.01, -0.01, 0]}
-    material: {E: 1.0e5, nu: 0.3333333333, density: 1000}
-    thickness: 0.0005
-    boundary:
-      - {plane: {axis: x, at: -0.01}, fix: all}
-      - {plane: {axis: x, at: 0.01}, fix: all}
-      - {plane: {axis: y, at: -0.01}, fix: all}
-      - {plane: {axis: y, at: 0.01}, fix: all}
-  - name: filament
+  return "\nbodies:" + hc_test::paper_sheet_patch_yaml() + R"(  - name: filament
     element: reissner_beam
     mesh: {generator: line, start: [-0.005, 0.0003, 0.0008], end: [0.005, -0.0002, 0.0008], elements: 4}
     material: {E: 1.0e9, nu: 0.3333333333, rho: 1000}
