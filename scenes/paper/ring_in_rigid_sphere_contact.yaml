@@ -52,11 +52,11 @@ interactions:
     bodies: [filament]
     pairs: [filament-filament]
     friction: {mu_s: "${mu}", mu_d: "${0.9 * mu}"}
-    # No step refusal for deep overlaps: with friction the stuck, growing ring folds locally and
-    # drives pairs into each other; the overlap crept up to the refusal bound (0.5 r, and 0.9 r)
-    # and every step from there, however short, was refused (5 of 8 frictional runs failed).
-    # Every run that finished with the check had no refused step, so this changes none of them.
-    admissibility: {check: false}
+    # Steps that drive a pair deeper than 0.5 r, or through each other, are refused and retried
+    # shorter (the default). It was off while a contact pressed deeper by its own equilibrium
+    # deadlocked the run (5 of 8 frictional runs failed); with admissibility.max_deepening
+    # (contacts deepen beyond 0.5 r at most 0.05 r per step) 11 frictional runs to l = 3 (mu 0.3,
+    # 0.6, 1; seeds 1-3 at 64 elements, seed 1 at 128) finished with no step refused.
 
 integrator:
   type: newmark
