@@ -221,3 +221,17 @@ TEST(HertzCoulombScene, DashpotEntersTheTangentWithTheIntegratorsVelocityFactor)
   EXPECT_GT(K1 - K0, 0.5 * K0);
   std::filesystem::remove_all(opt.output_dir);
 }
+
+// A skin_max below the skin is an input error at skin_max's line and key.
+TEST(HertzCoulombScene, ASkinMaxBelowTheSkinIsAnInputError) {
+  tendril::Registry reg;
+  tendril::PluginLoader loader(reg);
+  std::string where;
+  try {
+    tendril::load_scene_text(scene("[filament-filament]", ", skin: 0.01, skin_max: 0.001"), "bad.yaml",
+                             tendril::SceneOptions{}, loader);
+  } catch (const tendril::InputError& e) {
+    where = e.where().file + ":" + std::to_string(e.where().line) + " " + e.where().key + ": " + e.reason();
+  }
+  EXPECT_EQ(where.rfind("bad.yaml:20 interactions.0.skin_max: skin_max (0.001000 m) is smaller than skin", 0), 0u) << where;
+}
