@@ -4,7 +4,7 @@
 # directly; the point laws (Hertz, Kelvin–Voigt, Coulomb) are the shared contact/law.
 add_library(hertz_coulomb_impl STATIC
   segment_distance.cpp point_triangle.cpp primitive_distance.cpp distance_derivatives.cpp
-  hertz.cpp contact_energy.cpp pair_contact.cpp
+  hertz.cpp deep_barrier.cpp contact_energy.cpp pair_contact.cpp
   bvh.cpp self_exclusion.cpp candidate_search.cpp contact_area.cpp ccd.cpp step_admissibility.cpp
   segment_remap.cpp capsule_line.cpp capsule_pair.cpp)
 target_include_directories(hertz_coulomb_impl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -45,6 +45,8 @@ HertzCoulomb::HertzCoulomb(const InteractionArgs& a) : bodies_(a.bodies), geomet
   step_rule_.max_penetration = p.real("admissibility.max_penetration");
   step_rule_.tunnelling = p.boolean("admissibility.tunnelling");
   step_rule_.max_deepening = p.real("admissibility.max_deepening");
+  barrier_start_ = p.real("deep_barrier.start");
+  barrier_strength_ = p.real("deep_barrier.strength");
 
   selection_ = pair_selection(p);
   if (p.has("skin")) skin_ = p.real("skin");
@@ -209,8 +211,10 @@ const PairLaw& HertzCoulomb::law(PairType type, int body_a, int body_b) {
     return s;
   };
   const bool cap_a = type != PairType::sheet_sheet, cap_b = type == PairType::capsule_capsule;
-  return laws_[key] = make_pair_law(type, material_[body_a], material_[body_b], size(body_a, cap_a), size(body_b, cap_b),
-                                    damping_, 1.0, mu_);
+  PairLaw pl = make_pair_law(type, material_[body_a], material_[body_b], size(body_a, cap_a), size(body_b, cap_b),
+                             damping_, 1.0, mu_);
+  pl.barrier = make_deep_barrier(pl.offset, std::min(pl.size_a, pl.size_b), barrier_start_, barrier_strength_);
+  return laws_[key] = pl;
 }
 
 const SectionPoint* HertzCoulomb::sections_at(const Candidate& c, const StateView& s, Sections& out) const {

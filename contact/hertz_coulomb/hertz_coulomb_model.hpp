@@ -122,6 +122,7 @@ class HertzCoulomb final : public ContactModel {
   FrictionTangent tangent_ = FrictionTangent::lagged;
   bool check_steps_ = true;
   StepRule step_rule_;
+  double barrier_start_ = 0.5, barrier_strength_ = 1.0;  // deep_barrier.hpp
   std::map<std::tuple<int, int, int>, PairLaw> laws_;  // (type, body a, body b)
   std::vector<double> vertex_mass_;
   std::vector<double> q_begin_;  // the nodes' orientations at the step's beginning

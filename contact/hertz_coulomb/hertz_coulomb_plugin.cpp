@@ -33,6 +33,8 @@ void register_types(tendril::Registry& r) {
   s.boolean("admissibility.check", "refuse (reject and shrink) steps in which a contact penetrates too deep or a primitive passes through another").defaults(true);
   s.real("admissibility.max_penetration", "-", "largest overlap a step may reach, as a fraction of min(r, h) of the pair").greater_than(0).less_than(1).defaults(0.5);
   s.real("admissibility.max_deepening", "-", "how far a step may deepen a contact beyond max_penetration, as a fraction of min(r, h) (0: never beyond it)").at_least(0).defaults(0.05);
+  s.real("deep_barrier.start", "-", "overlap, as a fraction of min(r, h) of the pair, beyond which a barrier stiffens Hertz's law and keeps centre lines off middle surfaces").greater_than(0).less_than(1).defaults(0.5);
+  s.real("deep_barrier.strength", "-", "the barrier's force half way from its start to the middle surface, as a multiple of Hertz's force there (0: Hertz alone)").at_least(0).defaults(1.0);
   s.boolean("admissibility.tunnelling", "also refuse steps in which a pair comes that deep in between (swept test: no passing through)").defaults(true);
   r.add_interaction("hertz_coulomb",
                     "Hertz–Kelvin–Voigt normal force and Coulomb stick–slip friction between filaments and sheets", s,
@@ -69,6 +71,40 @@ bodies:
     section: {r: 0.05}
 interactions:
   - {type: hertz_coulomb, material: {E: [1.0e6, 1.0e7], nu: [0.3]}}
+)", 5e-3});
+  // Deep contact, on the deep barrier (deep_barrier.hpp): crossed beams overlapping by 1.2 r
+  // (barrier from 0.5 r), and a beam whose lower end is 0.02 from the sheet's middle surface
+  // (overlap 2 h; barrier from h/2).
+  r.add_sample("hertz_coulomb", {"crossed_beams_deep", R"(
+bodies:
+  - name: a
+    element: reissner_beam
+    mesh: {generator: explicit, nodes: [[-0.5, 0, 0], [0.5, 0.05, 0]], cells: [[0, 1]]}
+    material: {E: 1.0e7, nu: 0.3}
+    section: {r: 0.05}
+  - name: b
+    element: reissner_beam
+    mesh: {generator: explicit, nodes: [[0.05, -0.5, 0.04], [-0.05, 0.5, 0.04]], cells: [[0, 1]]}
+    material: {E: 1.0e7, nu: 0.3}
+    section: {r: 0.05}
+interactions:
+  - {type: hertz_coulomb, material: {E: [1.0e7], nu: [0.3]}, admissibility: {check: false}}
+)", 5e-3});
+  r.add_sample("hertz_coulomb", {"beam_deep_in_sheet", R"(
+bodies:
+  - name: sheet
+    element: loop_shell
+    mesh: {generator: rectangle, size: [1.0, 1.0], elements: [4, 4], ghost_layers: 1, origin: [-0.5, -0.5, 0]}
+    material: {E: 1.0e6, nu: 0.3}
+    thickness: 0.02
+    edges: none
+  - name: beam
+    element: reissner_beam
+    mesh: {generator: explicit, nodes: [[-0.1, -0.05, 0.02], [0.15, 0.1, 0.07]], cells: [[0, 1]]}
+    material: {E: 1.0e7, nu: 0.3}
+    section: {r: 0.05}
+interactions:
+  - {type: hertz_coulomb, material: {E: [1.0e6, 1.0e7], nu: [0.3]}, admissibility: {check: false}}
 )", 5e-3});
   // Two flat sheets a little closer than their thickness: sheet–sheet between bodies.
   r.add_sample("hertz_coulomb", {"stacked_sheets", R"(

@@ -47,6 +47,19 @@ PairLaw make_pair_law(PairType type, const Elastic& a, const Elastic& b, double 
   return law;
 }
 
+HertzResponse elastic_normal(const PairLaw& law, double k, double delta) {
+  HertzResponse h = hertz(k, delta);
+  const HertzResponse b = deep_barrier(law.barrier, k, law.offset, delta);
+  h.energy += b.energy;
+  h.force += b.force;
+  h.stiffness += b.stiffness;
+  return h;
+}
+
+NormalForce normal_force(const PairLaw& law, double k, double delta, double rate) {
+  return kelvin_voigt(k, law.damping, delta, rate, law.effective_mass, deep_barrier(law.barrier, k, law.offset, delta));
+}
+
 namespace {
 
 // d(distance)/dt = grad d . v
@@ -95,7 +108,7 @@ struct LoadCentre {
     const double delta = law.offset - p.distance;
     if (!(delta > 0 && p.distance > 0)) return;
     const double rate = -distance_rate(distance_gradient(p), v, n);
-    const double f = factor * kelvin_voigt(k, law.damping, delta, rate, law.effective_mass).force;
+    const double f = factor * normal_force(law, k, delta, rate).force;
     if (!(f > 0)) return;
     force += f;
     for (int j = 0; j < n; ++j) weights[j] += f * p.c[j];
@@ -145,7 +158,7 @@ PairLag begin_point_step(PairType type, const PairLaw& law, const ClosestPair& p
   if (delta <= 0) return lag;
   const double rate = -distance_rate(distance_gradient(pair), v, n);
   lag.touching = true;
-  lag.friction.normal_force = kelvin_voigt(law.k, law.damping, delta, rate, law.effective_mass).force;
+  lag.friction.normal_force = normal_force(law, law.k, delta, rate).force;
   lag.friction.stiffness = mindlin_tangential_stiffness(law.shear_modulus, law.effective_radius, delta);
   lag.line_stiffness = law.k;
   return lag;
@@ -193,8 +206,8 @@ struct NormalPart {
     if (!(delta > 0 && p.distance > 0)) return;
     const DistanceDerivatives d = distance_derivatives(p, x);
     const double rate = -distance_rate(d.gradient, v, n);  // d delta / dt
-    const NormalForce f = kelvin_voigt(k, law.damping, delta, rate, law.effective_mass);
-    const HertzResponse e = hertz(k, delta);
+    const NormalForce f = hertz_coulomb::normal_force(law, k, delta, rate);
+    const HertzResponse e = elastic_normal(law, k, delta);
     active = true;
     energy += e.energy;
     normal_force += f.force;
@@ -393,8 +406,8 @@ PairResult evaluate_pair(PairType type, const PairLaw& law, const PairLag& lag, 
       // A line contact's normal force as a function of its load centre's distance: the touching
       // samples' constants together (the sum of the samples' forces at equal depths).
       const double k = lag.line_stiffness, offset = law.offset;
-      r.friction = friction_exact(law.mu, lag.friction.stiffness, history, xs, y, [k, offset](double d) {
-        const HertzResponse h = hertz(k, offset - d);
+      r.friction = friction_exact(law.mu, lag.friction.stiffness, history, xs, y, [&law, k, offset](double d) {
+        const HertzResponse h = elastic_normal(law, k, offset - d);
         return NormalOfDistance{h.force, -h.stiffness};
       });
     }

@@ -21,6 +21,7 @@
 #include "capsule_line.hpp"
 #include "capsule_pair.hpp"
 #include "closest_pair.hpp"
+#include "deep_barrier.hpp"
 #include "friction.hpp"
 #include "hertz.hpp"
 #include "kelvin_voigt.hpp"
@@ -41,7 +42,13 @@ struct PairLaw {
   double shear_modulus = 0;   // G*, for Mindlin's k_t
   double effective_radius = 0;  // R*
   double size_a = 0, size_b = 0;  // r or h of each side (capsule–capsule samples: capsule_pair.hpp)
+  DeepBarrier barrier;            // beyond Hertz's reach (deep_barrier.hpp); none by default
 };
+
+// The elastic normal law of one contact of constant k at overlap delta: Hertz plus the deep
+// barrier; and with the pair's Kelvin–Voigt dashpot at overlap rate `rate`.
+HertzResponse elastic_normal(const PairLaw& law, double k, double delta);
+NormalForce normal_force(const PairLaw& law, double k, double delta, double rate);
 
 PairLaw make_pair_law(PairType type, const Elastic& a, const Elastic& b, double size_a, double size_b,
                       const Damping& damping, double effective_mass, const FrictionCoefficients& mu);

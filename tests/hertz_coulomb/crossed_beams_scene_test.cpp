@@ -15,6 +15,8 @@
 #include "tendril/system.hpp"
 #include "tendril/timers.hpp"
 
+#include "deep_barrier_law.hpp"
+
 namespace {
 
 const double r = 0.05, E = 1.0e7, nu = 0.3, F = 2.0;
@@ -235,3 +237,57 @@ TEST(HertzCoulombScene, ASkinMaxBelowTheSkinIsAnInputError) {
   }
   EXPECT_EQ(where.rfind("bad.yaml:20 interactions.0.skin_max: skin_max (0.001000 m) is smaller than skin", 0), 0u) << where;
 }
+
+namespace {
+
+// Pressed by three times the load Hertz's law holds with the centre lines touching (overlap
+// 2r), the upper beam comes to rest short of the lower one's axis, where Hertz's force and the
+// deep barrier's carry the load (deep_barrier_law.hpp: the barrier from overlap r/2 on). The
+// load grows from what the starting overlap r/2 holds. Without the barrier this load has no
+// rest state: the beams would pass through each other.
+TEST(HertzCoulombScene, CrossedBeamsPressedBeyondHertzsReachRestOnTheDeepBarrier) {
+  const double Estar = E / (2 * (1 - nu * nu)), k = 4.0 / 3.0 * Estar * std::sqrt(r);
+  const hc_test::DeepLaw law{k, 2 * r, 0.5 * r};
+  const double load = 3 * k * std::pow(law.offset, 1.5), delta = law.overlap_for(load);
+  ASSERT_GT(delta, law.delta0);  // on the barrier
+  const double start = law.force(law.delta0) / load;  // the load factor at the starting overlap
+
+  const std::string text = R"(
+bodies:
+  - name: lower
+    element: reissner_beam
+    mesh: {generator: explicit, nodes: [[-0.5, 0, 0], [0.5, 0, 0]], cells: [[0, 1]]}
+    material: {E: 1.0e8, nu: 0.3}
+    section: {r: 0.05}
+    boundary:
+      - {all: true, fix: all}
+  - name: upper
+    element: reissner_beam
+    mesh: {generator: explicit, nodes: [[0, -0.5, 0.075], [0, 0.5, 0.075]], cells: [[0, 1]]}
+    material: {E: 1.0e8, nu: 0.3}
+    section: {r: 0.05}
+    boundary:
+      - {all: true, fix: [ux, uy, rx, ry, rz]}
+    loads:
+      - {all: true, force: [0, 0, -)" + tendril::format_double(0.5 * load) + R"(], scale: {type: linear, value0: )" +
+                           tendril::format_double(start) + ", slope: " + tendril::format_double(1 - start) + R"(}}
+interactions:
+  - {type: hertz_coulomb, material: {E: [1.0e7], nu: [0.3]}, admissibility: {check: false}}
+integrator: {type: static, method: load, steps: 20, tolerance: 1e-12}
+)";
+  tendril::Registry reg;
+  tendril::PluginLoader loader(reg);
+  tendril::SceneOptions opt;
+  opt.output_dir = (std::filesystem::temp_directory_path() / "tendril_hertz_coulomb_deep").string();
+  auto s = tendril::load_scene_text(text, "deep crossed beams", opt, loader);
+  tendril::run_scene(*s, loader, false);
+  ASSERT_NEAR(s->model.state().t, 1.0, 1e-12);
+  const auto& x = s->model.state().x;
+  for (int node : {2, 3}) EXPECT_NEAR(law.offset - x[3 * node + 2], delta, 1e-6 * delta) << node;
+  EXPECT_GT(x[3 * 2 + 2], 0.05 * law.d_hat()) << "the axes stay apart";
+  const auto records = s->model.interactions()[0].model->contacts(s->model.view());
+  ASSERT_EQ(records.size(), 1u);
+  EXPECT_NEAR(records[0].normal_force, load, 1e-6 * load);
+}
+
+}  // namespace

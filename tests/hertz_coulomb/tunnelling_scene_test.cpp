@@ -13,6 +13,8 @@
 
 #include <tendril_test/recording_run.hpp>
 
+#include "deep_barrier_law.hpp"
+
 namespace {
 
 struct Scene {
@@ -89,7 +91,7 @@ TEST(StepAdmissibilityScene, AThrownFilamentNeverPassesThroughAThinSheet) {
 }
 
 // Two crossed beams, the upper one starting at height 0.5 r above the lower one's axis (overlap
-// 1.5 r, three times what a step may reach), free to move up; the lower one fixed.
+// 1.5 r, three times what a step may reach, on the deep barrier), free to move up; the lower one fixed.
 std::string overlap_scene(const std::string& integrator) {
   return R"(
 bodies:
@@ -115,11 +117,14 @@ integrator: )" + integrator + "\n";
 TEST(StepAdmissibilityScene, ADeepStartingOverlapIsPushedApartWithoutBlowUp) {
   const double E = 1.0e7, nu = 0.3, rb = 0.05, delta0 = 2 * rb - 0.025;
   const double k = 4.0 / 3.0 * E / (2 * (1 - nu * nu)) * std::sqrt(rb);
-  const double U0 = 0.4 * k * std::pow(delta0, 2.5);
+  // Hertz's energy and, this deep, the deep barrier's (from overlap rb/2 on).
+  const double U0 = hc_test::DeepLaw{k, 2 * rb, 0.5 * rb}.energy(delta0);
   // Energy tolerance per run: fixed small steps conserve it to 1e-3; the adaptive default's
-  // local-error control lets this violent start gain 1.5 %.
+  // local-error control lets this violent start gain 2.3 % (1.5 % with Hertz's law alone: the
+  // barrier, stiffer and stiffening, is where the trapezoidal rule's gain on a stiffening spring
+  // comes from).
   const std::pair<const char*, double> runs[] = {{"{type: newmark, dt: 1.0e-4, t_end: 0.05, adaptive: false}", 1e-3},
-                                                 {"{type: newmark, dt: 1.0e-3, t_end: 0.05}", 2e-2},
+                                                 {"{type: newmark, dt: 1.0e-3, t_end: 0.05}", 3e-2},
                                                  {"{type: explicit, dt: 1.0e-5, t_end: 0.01}", 1e-3}};
   for (const auto& [integrator, tolerance] : runs) {
     Scene s(overlap_scene(integrator));

@@ -26,11 +26,12 @@ Damping damping_restitution(double e) {
   return d;
 }
 
-NormalForce kelvin_voigt(double k, const Damping& damping, double delta, double rate, double effective_mass) {
+NormalForce kelvin_voigt(double k, const Damping& damping, double delta, double rate, double effective_mass,
+                         const HertzResponse& extra) {
   NormalForce f;
   if (!(delta > 0)) return f;
   const double root = std::sqrt(delta);
-  f.elastic = k * delta * root;
+  f.elastic = k * delta * root + extra.force;
   double eta = 0, deta = 0;  // eta(delta) and d eta / d delta
   if (damping.kind == Damping::Kind::coefficient) {
     eta = damping.coefficient;
@@ -47,7 +48,7 @@ NormalForce kelvin_voigt(double k, const Damping& damping, double delta, double 
     return f;
   }
   f.force = total;
-  f.d_delta = 1.5 * k * root + deta * rate;
+  f.d_delta = 1.5 * k * root + extra.stiffness + deta * rate;
   f.d_rate = eta;
   f.dissipation = eta * rate * rate;
   return f;

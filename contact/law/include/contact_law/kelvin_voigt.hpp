@@ -8,6 +8,8 @@
 //     Powder Technol. 71, 1992), whose restitution does not depend on the impact speed; alpha(e)
 //     is found once by solving the dimensionless collision (restitution_alpha).
 // m* is the pair's effective mass, 1/m* = 1/m_a + 1/m_b.
+#include "contact_law/hertz.hpp"
+
 namespace tendril::contact_law {
 
 struct Damping {
@@ -32,8 +34,10 @@ struct NormalForce {
 };
 
 // delta: overlap (> 0 in contact), rate: its time derivative, effective_mass: m* (used by the
-// restitution form only).
-NormalForce kelvin_voigt(double k, const Damping& damping, double delta, double rate, double effective_mass);
+// restitution form only). extra: a further elastic term of the spring at this delta (its force
+// and stiffness join k delta^(3/2) in `elastic` and `d_delta`; the dashpot stays Hertz's).
+NormalForce kelvin_voigt(double k, const Damping& damping, double delta, double rate, double effective_mass,
+                         const HertzResponse& extra = {});
 
 // The restitution of the dimensionless Tsuji collision x'' = -max(0, x^(3/2) + alpha x^(1/4) x'),
 // x(0) = 0, x'(0) = 1, and its inverse.
