@@ -35,15 +35,16 @@ class Linear final : public TimeFunction {
 
 class Exponential final : public TimeFunction {
  public:
-  Exponential(double a, double rate, double t0) : a_(a), r_(rate), t0_(t0) {}
-  double value(double t) const override { return a_ * std::exp(r_ * (t - t0_)); }
-  double derivative(double t) const override { return r_ * value(t); }
+  Exponential(double a, double rate, double t0, double offset) : a_(a), r_(rate), t0_(t0), c_(offset) {}
+  double value(double t) const override { return c_ + a_ * std::exp(r_ * (t - t0_)); }
+  double derivative(double t) const override { return r_ * a_ * std::exp(r_ * (t - t0_)); }
   std::string describe() const override {
-    return "exponential " + format_number(a_, 10) + " exp(" + format_number(r_, 10) + " (t - " + format_number(t0_, 10) + "))";
+    return "exponential " + (c_ != 0 ? format_number(c_, 10) + " + " : std::string()) + format_number(a_, 10) + " exp(" +
+           format_number(r_, 10) + " (t - " + format_number(t0_, 10) + "))";
   }
 
  private:
-  double a_, r_, t0_;
+  double a_, r_, t0_, c_;
 };
 
 // Piecewise linear through sorted points, constant beyond the ends. A ramp is a 2-point table.
@@ -80,7 +81,10 @@ TimeFunctionPtr make_ramp(double t0, double t1, double v0, double v1) {
   if (!(t1 > t0)) throw Error("ramp: t1 must be greater than t0");
   return std::make_shared<Table>(std::vector<std::pair<double, double>>{{t0, v0}, {t1, v1}});
 }
-TimeFunctionPtr make_exponential(double a, double rate, double t0) { return std::make_shared<Exponential>(a, rate, t0); }
+TimeFunctionPtr make_exponential(double a, double rate, double t0) { return std::make_shared<Exponential>(a, rate, t0, 0.0); }
+TimeFunctionPtr make_exponential(double a, double rate, double t0, double offset) {
+  return std::make_shared<Exponential>(a, rate, t0, offset);
+}
 TimeFunctionPtr make_table(std::vector<std::pair<double, double>> points) {
   if (points.empty()) throw Error("table: needs at least one point");
   for (std::size_t i = 1; i < points.size(); ++i)

@@ -358,6 +358,7 @@ TimeFunctionPtr read_time_function(const YAML::Node& n, const std::string& file,
     s.real("amplitude", "", "value at t0").defaults(1.0);
     s.real("rate", "1/s", "exponential rate (the paper's growth rate lambda)").required();
     s.real("t0", "s", "reference time").defaults(0.0);
+    s.real("offset", "", "added constant: offset + amplitude exp(rate (t - t0))").defaults(0.0);
   } else if (type == "table") {
     s.add("points", ParamType::RealTable, "", "[[t, value], ...] with increasing t").size(2).required();
   } else {
@@ -379,7 +380,7 @@ TimeFunctionPtr read_time_function(const YAML::Node& n, const std::string& file,
     if (type == "constant") return make_constant(p.real("value"));
     if (type == "linear") return make_linear(p.real("value0"), p.real("slope"), p.real("t0"));
     if (type == "ramp") return make_ramp(p.real("t0"), p.real("t1"), p.real("value0"), p.real("value1"));
-    if (type == "exponential") return make_exponential(p.real("amplitude"), p.real("rate"), p.real("t0"));
+    if (type == "exponential") return make_exponential(p.real("amplitude"), p.real("rate"), p.real("t0"), p.real("offset"));
     std::vector<std::pair<double, double>> pts;
     for (const auto& r : p.table("points")) pts.emplace_back(r[0], r[1]);
     return make_table(std::move(pts));

@@ -70,6 +70,20 @@ TEST(TimeFunction, Exponential) {
   EXPECT_EQ(make_exponential(2.0, -1.0)->value(0.0), 2.0);
 }
 
+TEST(TimeFunction, ExponentialWithAnOffset) {
+  // A cavity whose radius less r shrinks exponentially: R/R0 = 1/sigma + (1 - 1/sigma) exp(-t).
+  const double sigma = 20, c = 1 / sigma, a = 1 - 1 / sigma;
+  const auto f = make_exponential(a, -1.0, 0.0, c);
+  for (double t : {0.0, 0.5, 1.0986, 3.0}) {
+    const double v = c + a * std::exp(-t);
+    EXPECT_NEAR(f->value(t), v, 1e-15 * v);
+    EXPECT_NEAR(f->derivative(t), -a * std::exp(-t), 1e-15);
+    expect_derivative_matches_fd(*f, t, 1.0);
+  }
+  EXPECT_EQ(f->value(0.0), 1.0);
+  EXPECT_NE(f->describe().find("0.05 + "), std::string::npos) << f->describe();
+}
+
 TEST(TimeFunction, TableInterpolatesPiecewiseLinearly) {
   const auto f = make_table({{0.0, 1.0}, {1.0, 3.0}, {3.0, 2.0}, {4.0, 2.0}});
   EXPECT_EQ(f->value(0.0), 1.0);

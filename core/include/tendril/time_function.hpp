@@ -28,6 +28,8 @@ TimeFunctionPtr make_constant(double value);
 TimeFunctionPtr make_linear(double value0, double slope, double t0 = 0.0);
 TimeFunctionPtr make_ramp(double t0, double t1, double value0, double value1);
 TimeFunctionPtr make_exponential(double amplitude, double rate, double t0 = 0.0);
+// offset + amplitude exp(rate (t - t0)): e.g. a cavity whose radius less r shrinks exponentially.
+TimeFunctionPtr make_exponential(double amplitude, double rate, double t0, double offset);
 TimeFunctionPtr make_table(std::vector<std::pair<double, double>> points);
 
 }  // namespace tendril
