@@ -1,0 +1,15 @@
+"""The cases of `tendril repro` (repro/README.md), one module per result of the paper; CASES maps
+each case's name to its function (runner, size, out) -> reproduced (bool)."""
+from .converse import converse
+from .first_contact import first_contact
+from .polar_field import injection_vs_uniform, polar_field
+from .rigid_sphere import bending_energy, disorder_friction
+
+CASES = {
+    "first_contact": first_contact,
+    "polar_field": polar_field,
+    "injection_vs_uniform": injection_vs_uniform,
+    "bending_energy": bending_energy,
+    "disorder_friction": disorder_friction,
+    "converse": converse,
+}

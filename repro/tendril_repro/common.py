@@ -1,0 +1,106 @@
+"""What every case uses: running scenes through the CLI, reading their CSV, printing and
+writing the comparison table."""
+import csv
+import math
+import os
+import shutil
+import subprocess
+import time
+
+
+class InputError(Exception):
+    pass
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def number(text):
+    try:
+        return float(text)
+    except (TypeError, ValueError):
+        return math.nan
+
+
+class Runner:
+    """Runs scenes (relative to the `scenes` folder) with the tendril in `bin_dir`, each in its
+    own folder under `root`."""
+
+    def __init__(self, root, bin_dir, scenes):
+        self.root = root
+        self.tendril = os.path.join(bin_dir, "tendril")
+        if not os.access(self.tendril, os.X_OK):
+            raise InputError(self.tendril + ": not found (tendril repro runs the tendril installed beside it)")
+        self.scenes = scenes
+
+    def run(self, name, scene, settings):
+        """Runs scene (relative to scenes/) with --set settings; returns (output folder, wall s)."""
+        out = os.path.join(self.root, name)
+        shutil.rmtree(out, ignore_errors=True)
+        cmd = [self.tendril, "run", os.path.join(self.scenes, scene), "--out", out, "--quiet"]
+        for k, v in settings.items():
+            cmd += ["--set", "%s=%s" % (k, v)]
+        start = time.monotonic()
+        p = subprocess.run(cmd, capture_output=True, text=True)
+        wall = time.monotonic() - start
+        if p.returncode != 0:
+            tail = "\n".join((p.stderr or p.stdout).strip().splitlines()[-5:])
+            raise RuntimeError("%s failed (exit %d):\n%s\ncommand: %s" % (name, p.returncode, tail, " ".join(cmd)))
+        return out, wall
+
+    def reference(self, *args):
+        p = subprocess.run([self.tendril, "reference"] + list(args), capture_output=True, text=True)
+        if p.returncode != 0:
+            raise RuntimeError("tendril reference failed: " + p.stderr.strip())
+        return list(csv.DictReader(p.stdout.splitlines()))
+
+
+def crossing(rows, x_key, y_key, level):
+    """The x at which y first falls to `level`, linear between the two rows around it."""
+    prev = None
+    for r in rows:
+        x, y = number(r.get(x_key)), number(r.get(y_key))
+        if not (math.isfinite(x) and math.isfinite(y)):
+            continue
+        if y <= level:
+            if prev is None:
+                return x
+            w = (prev[1] - level) / (prev[1] - y)
+            return prev[0] + w * (x - prev[0])
+        prev = (x, y)
+    return math.nan
+
+
+def print_table(title, header, rows, csv_path):
+    widths = [max(len(str(h)), *(len(str(r[i])) for r in rows)) for i, h in enumerate(header)]
+    print(title)
+    print("  " + "  ".join(str(h).rjust(w) for h, w in zip(header, widths)))
+    for r in rows:
+        print("  " + "  ".join(str(c).rjust(w) for c, w in zip(r, widths)))
+    tmp = csv_path + ".tmp%d" % os.getpid()
+    with open(tmp, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(header)
+        w.writerows(rows)
+    os.replace(tmp, csv_path)
+
+
+def interpolate(rows, x_key, y_key, x):
+    """y at x, linear between the two rows around it (rows ordered by x); nan outside."""
+    pts = [(number(r.get(x_key)), number(r.get(y_key))) for r in rows]
+    pts = [(a, b) for a, b in pts if math.isfinite(a) and math.isfinite(b)]
+    for (x0, y0), (x1, y1) in zip(pts, pts[1:]):
+        if x0 <= x <= x1 and x1 > x0:
+            return y0 + (y1 - y0) * (x - x0) / (x1 - x0)
+    return math.nan
+
+
+def grown_to(run_dir, l_end):
+    """The run reached l_end: the last observation's growth exp(lambda t), lambda = 1, and its l."""
+    op = read_csv(os.path.join(run_dir, "order_parameters.csv"))
+    last = op[-1] if op else {}
+    # The length may fall short of the growth by the axial compression (2 % in a ring stuck to
+    # the wall by friction); a ring that never buckled stays near l = 1.
+    return op, math.exp(number(last.get("time"))) >= 0.999 * l_end and number(last.get("l")) >= 0.9 * l_end
