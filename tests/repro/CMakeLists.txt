@@ -6,7 +6,7 @@ if(DEBIAN_PYTHON3)
   set_tests_properties(Repro.QuickCasesReproduceThePaper PROPERTIES TIMEOUT 1800)
   # The slower cases (Newmark runs past first self-contact): one test per case, so they run in
   # parallel.
-  foreach(case polar_field injection_vs_uniform bending_energy disorder_friction)
+  foreach(case polar_field injection_vs_uniform bending_energy disorder_friction converse)
     add_test(NAME Repro.${case}
       COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_repro.py ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${case})
     set_tests_properties(Repro.${case} PROPERTIES TIMEOUT 1800)

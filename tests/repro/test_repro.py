@@ -162,6 +162,31 @@ def disorder_friction(tendril, tmp):
         check(all(r["reached l"] == "yes" for r in rows), "disorder_friction: every run reached its l")
 
 
+def converse(tendril, tmp):
+    """The converse problem: the shrinking sphere's first contact at the l* a ring grown in a
+    sphere of the sigma of that moment has, sigma then = (20 - 1) / l* + 1 (R_f shrinks as
+    exp(-t) from R - r), U_b on eq. 1 and eq. 2 at that sigma, the spiral without friction and
+    the classical morphology with mu = 1."""
+    p, rows = run_case(tendril, tmp, "converse")
+    by_what = {r["what"]: r for r in rows}
+    star = by_what.get("first self-contact l*")
+    check(star is not None, "converse: the first contact row")
+    if star:
+        lstar, ref = float(star["tendril"]), float(star["growth at that sigma"].split("=")[1])
+        check(abs(lstar / ref - 1) < 0.01, "converse: l* %g against l*(sigma) %g" % (lstar, ref))
+        check(abs(float(star["sigma then"]) - (19 / lstar + 1)) < 2e-3, "converse: sigma at first contact")
+        check(1.95 < ref < 2.127, "converse: the reference l* lies below the thin limit 2.127")
+    for r in rows:
+        if r["what"].startswith("U_b"):
+            ours, paper = float(r["tendril"]), float(r["growth at that sigma"].split("=")[1])
+            check(abs(ours / paper - 1) <= float(r["tolerance"].rstrip("%")) / 100, "converse: " + r["what"])
+    spiral = [r for r in rows if r["what"].startswith("turning") and r["friction"] == "mu = 0"]
+    classical = [r for r in rows if r["what"].startswith("turning") and r["friction"] == "mu = 1"]
+    check(len(spiral) == 1 and float(spiral[0]["tendril"]) < 0.2, "converse: the spiral without friction")
+    check(classical and all(float(r["tendril"]) > 0.2 for r in classical), "converse: classical with mu = 1")
+    check(rows and all(r["within"] == "yes" for r in rows), "converse: every row within")
+
+
 def main(bindir):
     tendril = os.path.join(bindir, "tendril")
     tmp = tempfile.mkdtemp(prefix="tendril_repro_test_")
