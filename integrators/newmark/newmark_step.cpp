@@ -380,8 +380,15 @@ StepResult NewmarkStep::solve(const State& s0, double h) {
       run_.log("newmark: t = " + format_number(s0.t + h) + " converged at the residual's round-off floor");
     if (residual_ok || increment_ok || floor_ok) break;
     if (k == s_.max_iterations) {
+      // Where the residual is largest: the place to look (a contact switching, a stiff element).
+      int worst = 0;
+      for (int e = 1; e < int(r.size()); ++e)
+        if (std::abs(r[e]) > std::abs(r[worst])) worst = e;
       res.failure = "no convergence in " + std::to_string(k) + " Newton iterations (residual " +
-                    format_number(res.residual_norm) + ", force scale " + format_number(scale) + ")";
+                    format_number(res.residual_norm) + ", force scale " + format_number(scale) +
+                    (r.size() ? ", largest " + format_number(std::abs(r[worst])) + " at " + sys_.model().dof_name(sys_.model().equation_dof(worst))
+                              : std::string()) +
+                    ")";
       return res;
     }
     // Line search: a correction that raised the residual is halved (up to 4 times) before

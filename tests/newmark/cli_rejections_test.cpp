@@ -1,7 +1,7 @@
 // A run of rejected steps through the command line: every attempt of the rod below fails
 // (one Newton iteration cannot converge), so dt is halved down to dt_min. The run fails with
-// exit 1 and a message naming dt_min and the last failure; the rejections within the same
-// second appear as one log line.
+// exit 1 and a message naming dt_min and the last failure (with the node where the residual is
+// largest); the rejections within the same second appear as one log line.
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -49,6 +49,7 @@ integrator: {type: newmark, initial: {angular_velocity: [3, 0, 6.283185307179586
   EXPECT_EQ(r.status, 1) << r.output;
   EXPECT_NE(r.output.find("below dt_min"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("no convergence in 1 Newton iterations"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(" at body 'rod' node "), std::string::npos) << "names where the residual is largest: " << r.output;
   int lines = 0;
   for (std::size_t at = 0; (at = r.output.find(") rejected: ", at)) != std::string::npos; ++at) ++lines;
   EXPECT_GE(lines, 1) << r.output;
