@@ -4,6 +4,10 @@ if(DEBIAN_PYTHON3)
   add_test(NAME Repro.QuickCasesReproduceThePaper
     COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_repro.py ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
   set_tests_properties(Repro.QuickCasesReproduceThePaper PROPERTIES TIMEOUT 1800)
+  # The folded cascade's analysis on a synthetic run with closed-form answers (its runs take an
+  # hour at full size and a quarter of one at the quick size: repro/README.md).
+  add_test(NAME Repro.FoldedCascadeAnalysis
+    COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_folded_cascade_analysis.py ${PROJECT_SOURCE_DIR}/repro)
   # The slower cases (Newmark runs past first self-contact): one test per case, so they run in
   # parallel.
   foreach(case polar_field injection_vs_uniform bending_energy disorder_friction converse)
