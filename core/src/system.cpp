@@ -3,7 +3,8 @@
 // The tangent is its upper triangle (symmetric blocks, the default) or, when full_pattern(),
 // both triangles with every local entry scattered. The pattern and the map are rebuilt only
 // when some contribution's topology_version() changes (a contact pair appears or disappears)
-// or the storage the solver needs changes.
+// or the storage the solver needs changes. Models without ties take the faster builder of
+// untied_pattern.cpp (the same pattern and maps), models with ties the general one below.
 #include "tendril/system.hpp"
 
 #include <algorithm>
@@ -12,32 +13,9 @@
 
 #include "tendril/error.hpp"
 #include "tendril/so3.hpp"
+#include "scatter_map.hpp"
 
 namespace tendril {
-
-// Scatter map of one contribution for one coupling topology.
-struct ContributionMap {
-  std::uint64_t version = ~std::uint64_t(0);
-  std::vector<int> group_dof_offset;  // per group, start in `dof`
-  std::vector<int> dof;               // global DOF per local entry
-  // Per plain group, the local entries (i * m + j) that are added and their CSC positions:
-  // only entries of free equations (upper-triangle ones unless the pattern is full), so the
-  // scatter loop has no branch (a branch on every local entry mispredicts about half the time:
-  // local and equation orders differ).
-  std::vector<long> group_entry_offset;  // per group, start in `local` / `pos`
-  std::vector<int> local;
-  std::vector<int> pos;
-  // Groups that touch a tie's slave (empty without ties): their local entry k = i m + j goes
-  // to several slots with weights (T^T K T). They are summed into a buffer of the slots
-  // `tied_slot` under a lock and added to the matrix after the contribution's evaluate: a
-  // slave and its masters may belong to groups another thread adds at the same time.
-  std::vector<int> group_tied;        // per group: -1 (plain, uses `local`/`pos`) or into tied_begin
-  std::vector<long> tied_begin;       // per tied group, start in tied_k / tied_c / tied_w
-  std::vector<int> tied_k;            // local entry
-  std::vector<int> tied_c;            // index into tied_slot
-  std::vector<double> tied_w;         // product of the two weights
-  std::vector<int> tied_slot;         // CSC positions the tied groups touch
-};
 
 struct System::Assembly {
   std::vector<ContributionMap> maps;
@@ -136,157 +114,163 @@ void System::equation_terms(int dof, std::vector<std::pair<int, double>>& out) c
 
 void System::rebuild_pattern() {
   const auto contribs = model_.contributions();
-  const int n = model_.num_equations();
-  const bool ties = !model_.resolved_ties().empty();
-  const bool full = full_pattern();  // both triangles: every local entry has its own slot
-  auto& maps = assembly_->maps;
-  maps.assign(contribs.size(), {});
-  std::vector<std::vector<int>> cols(n);
-  for (int e = 0; e < n; ++e) cols[e].push_back(e);  // every equation keeps its diagonal
-  // Which nodes each node is coupled with by plain groups (a group couples every DOF of its
-  // nodes, so that part of the pattern follows from node pairs: far fewer than DOF pairs).
-  const int num_nodes = model_.num_nodes();
-  std::vector<std::vector<int>> coupled(num_nodes);
-  std::vector<std::vector<std::pair<int, double>>> terms;  // per local DOF of a tied group
-  auto group_terms = [&](const int* dof, int m) {
-    terms.resize(m);
-    for (int i = 0; i < m; ++i) equation_terms(dof[i], terms[i]);
-  };
-  // Local DOF lists of every group.
-  for (std::size_t c = 0; c < contribs.size(); ++c) {
-    const CouplingList& cl = contribs[c]->couplings();
-    auto& map = maps[c];
-    map.version = contribs[c]->topology_version();
-    map.group_dof_offset.assign(1, 0);
-    if (ties) map.group_tied.assign(cl.size(), -1);
-    for (int g = 0; g < cl.size(); ++g) {
-      const int* nodes = cl.group(g);
-      const int size = cl.group_size(g);
-      for (int a = 0; a < size; ++a) {
-        const int node = nodes[a];
-        if (node < 0 || node >= num_nodes)
-          throw Error("a contribution couples node " + std::to_string(node) + ", which is outside the model");
-        const int f = model_.node_first_dof(node);
-        for (int k = 0; k < model_.node_dofs(node); ++k) map.dof.push_back(f + k);
-      }
-      const int m = int(map.dof.size()) - map.group_dof_offset.back();
-      map.group_dof_offset.push_back(int(map.dof.size()));
-      const int* dof = map.dof.data() + map.group_dof_offset[g];
-      bool tied = false;
-      for (int i = 0; ties && i < m && !tied; ++i) tied = model_.slave_tie(dof[i]) >= 0;
-      if (tied) {
-        map.group_tied[g] = 0;  // numbered below, once the pattern exists
-        group_terms(dof, m);
-        for (int i = 0; i < m; ++i)
-          for (int j = 0; j < m; ++j)
-            for (const auto& [I, wi] : terms[i])
-              for (const auto& [J, wj] : terms[j])
-                if (full || J >= I) cols[J].push_back(I);
-        continue;
-      }
-      for (int a = 0; a < size; ++a) coupled[nodes[a]].insert(coupled[nodes[a]].end(), nodes, nodes + size);
-    }
-  }
-  // Column J (a DOF of node b) holds every equation I (I <= J unless full) of the nodes
-  // coupled with b.
-  for (int b = 0; b < num_nodes; ++b) {
-    auto& nb = coupled[b];
-    std::sort(nb.begin(), nb.end());
-    nb.erase(std::unique(nb.begin(), nb.end()), nb.end());
-    const int fb = model_.node_first_dof(b);
-    for (int kb = 0; kb < model_.node_dofs(b); ++kb) {
-      const int J = model_.equation(fb + kb);
-      if (J < 0) continue;
-      for (int a : nb) {
-        const int fa = model_.node_first_dof(a);
-        for (int ka = 0; ka < model_.node_dofs(a); ++ka) {
-          const int I = model_.equation(fa + ka);
-          if (I >= 0 && (full || I <= J)) cols[J].push_back(I);
+  if (model_.resolved_ties().empty()) {
+    build_untied_pattern(model_, contribs, full_pattern(), K_, assembly_->maps);
+    K_.pattern_id = ++pattern_rebuilds_;
+  } else {
+    // The general builder: ties map a slave's entries to its masters' equations.
+    const int n = model_.num_equations();
+    const bool full = full_pattern();  // both triangles: every local entry has its own slot
+    auto& maps = assembly_->maps;
+    maps.assign(contribs.size(), {});
+    std::vector<std::vector<int>> cols(n);
+    for (int e = 0; e < n; ++e) cols[e].push_back(e);  // every equation keeps its diagonal
+    // Which nodes each node is coupled with by plain groups (a group couples every DOF of its
+    // nodes, so that part of the pattern follows from node pairs: far fewer than DOF pairs).
+    const int num_nodes = model_.num_nodes();
+    std::vector<std::vector<int>> coupled(num_nodes);
+    std::vector<std::vector<std::pair<int, double>>> terms;  // per local DOF of a tied group
+    auto group_terms = [&](const int* dof, int m) {
+      terms.resize(m);
+      for (int i = 0; i < m; ++i) equation_terms(dof[i], terms[i]);
+    };
+    // Local DOF lists of every group.
+    for (std::size_t c = 0; c < contribs.size(); ++c) {
+      const CouplingList& cl = contribs[c]->couplings();
+      auto& map = maps[c];
+      map.version = contribs[c]->topology_version();
+      map.group_dof_offset.assign(1, 0);
+      map.group_tied.assign(cl.size(), -1);
+      for (int g = 0; g < cl.size(); ++g) {
+        const int* nodes = cl.group(g);
+        const int size = cl.group_size(g);
+        for (int a = 0; a < size; ++a) {
+          const int node = nodes[a];
+          if (node < 0 || node >= num_nodes)
+            throw Error("a contribution couples node " + std::to_string(node) + ", which is outside the model");
+          const int f = model_.node_first_dof(node);
+          for (int k = 0; k < model_.node_dofs(node); ++k) map.dof.push_back(f + k);
         }
+        const int m = int(map.dof.size()) - map.group_dof_offset.back();
+        map.group_dof_offset.push_back(int(map.dof.size()));
+        const int* dof = map.dof.data() + map.group_dof_offset[g];
+        bool tied = false;
+        for (int i = 0; i < m && !tied; ++i) tied = model_.slave_tie(dof[i]) >= 0;
+        if (tied) {
+          map.group_tied[g] = 0;  // numbered below, once the pattern exists
+          group_terms(dof, m);
+          for (int i = 0; i < m; ++i)
+            for (int j = 0; j < m; ++j)
+              for (const auto& [I, wi] : terms[i])
+                for (const auto& [J, wj] : terms[j])
+                  if (full || J >= I) cols[J].push_back(I);
+          continue;
+        }
+        for (int a = 0; a < size; ++a) coupled[nodes[a]].insert(coupled[nodes[a]].end(), nodes, nodes + size);
       }
     }
-    std::vector<int>().swap(nb);
-  }
-  K_ = SparseMatrix{};
-  K_.n = n;
-  K_.storage = full ? SparseMatrix::Storage::Full : SparseMatrix::Storage::Upper;
-  K_.col_ptr.assign(n + 1, 0);
-  for (int j = 0; j < n; ++j) {
-    auto& c = cols[j];
-    std::sort(c.begin(), c.end());
-    c.erase(std::unique(c.begin(), c.end()), c.end());
-    K_.col_ptr[j + 1] = K_.col_ptr[j] + int(c.size());
-  }
-  K_.row.reserve(K_.col_ptr[n]);
-  for (int j = 0; j < n; ++j) K_.row.insert(K_.row.end(), cols[j].begin(), cols[j].end());
-  K_.value.assign(K_.row.size(), 0.0);
-  K_.pattern_id = ++pattern_rebuilds_;
-  // Scatter entries. Upper: local (i, j) -> the slot of (min, max), the mirrored local entry
-  // left out so symmetric blocks are added once. Full: local (i, j) -> (I, J), every entry.
-  for (std::size_t c = 0; c < contribs.size(); ++c) {
-    auto& map = maps[c];
-    const int groups = int(map.group_dof_offset.size()) - 1;
-    map.group_entry_offset.assign(1, 0);
-    long stored = 0;  // entries of the groups' blocks (upper triangles unless full)
-    for (int g = 0; g < groups; ++g) {
-      const long m = map.group_dof_offset[g + 1] - map.group_dof_offset[g];
-      stored += full ? m * m : m * (m + 1) / 2;
-    }
-    map.local.reserve(stored);
-    map.pos.reserve(stored);
-    std::vector<std::pair<int, int>> rows;  // (equation, local index) of a group, by equation
-    std::vector<int> compact;  // CSC position -> index into tied_slot (tied contributions only)
-    for (int g = 0; g < groups; ++g) {
-      const int d0 = map.group_dof_offset[g];
-      const int m = map.group_dof_offset[g + 1] - d0;
-      if (!map.group_tied.empty() && map.group_tied[g] >= 0) {
-        // T^T K T: local (i, j) adds w_i w_j K_ij to every (I, J) of the two DOFs' equation
-        // terms; unless full, only I <= J is kept, the rest is the same number mirrored.
-        if (compact.empty()) compact.assign(K_.value.size(), -1);
-        if (map.tied_begin.empty()) map.tied_begin.push_back(0);
-        map.group_tied[g] = int(map.tied_begin.size()) - 1;
-        group_terms(map.dof.data() + d0, m);
-        for (int i = 0; i < m; ++i)
-          for (int j = 0; j < m; ++j)
-            for (const auto& [I, wi] : terms[i])
-              for (const auto& [J, wj] : terms[j]) {
-                if (!full && I > J) continue;
-                const int p = K_.find(I, J);
-                if (compact[p] < 0) {
-                  compact[p] = int(map.tied_slot.size());
-                  map.tied_slot.push_back(p);
-                }
-                map.tied_k.push_back(i * m + j);
-                map.tied_c.push_back(compact[p]);
-                map.tied_w.push_back(wi * wj);
-              }
-        map.tied_begin.push_back(long(map.tied_k.size()));
-        map.group_entry_offset.push_back(long(map.pos.size()));
-        continue;
-      }
-      rows.clear();
-      for (int i = 0; i < m; ++i)
-        if (const int I = model_.equation(map.dof[d0 + i]); I >= 0) rows.push_back({I, i});
-      std::sort(rows.begin(), rows.end());
-      for (int j = 0; j < m; ++j) {
-        const int J = model_.equation(map.dof[d0 + j]);
+    // Column J (a DOF of node b) holds every equation I (I <= J unless full) of the nodes
+    // coupled with b.
+    for (int b = 0; b < num_nodes; ++b) {
+      auto& nb = coupled[b];
+      std::sort(nb.begin(), nb.end());
+      nb.erase(std::unique(nb.begin(), nb.end()), nb.end());
+      const int fb = model_.node_first_dof(b);
+      for (int kb = 0; kb < model_.node_dofs(b); ++kb) {
+        const int J = model_.equation(fb + kb);
         if (J < 0) continue;
-        // Upper triangle only (unless full): the mirrored local entry (I > J) is the same
-        // number. The group's rows are found by one walk down the sorted column. A node listed
-        // twice in a group maps several local entries onto one slot, all added.
-        int p = K_.col_ptr[J];
-        for (const auto& [I, i] : rows) {
-          if (!full && I > J) break;
-          while (K_.row[p] < I) ++p;
-          map.local.push_back(i * m + j);
-          map.pos.push_back(p);
+        for (int a : nb) {
+          const int fa = model_.node_first_dof(a);
+          for (int ka = 0; ka < model_.node_dofs(a); ++ka) {
+            const int I = model_.equation(fa + ka);
+            if (I >= 0 && (full || I <= J)) cols[J].push_back(I);
+          }
         }
       }
-      map.group_entry_offset.push_back(long(map.pos.size()));
+      std::vector<int>().swap(nb);
+    }
+    K_ = SparseMatrix{};
+    K_.n = n;
+    K_.storage = full ? SparseMatrix::Storage::Full : SparseMatrix::Storage::Upper;
+    K_.col_ptr.assign(n + 1, 0);
+    for (int j = 0; j < n; ++j) {
+      auto& c = cols[j];
+      std::sort(c.begin(), c.end());
+      c.erase(std::unique(c.begin(), c.end()), c.end());
+      K_.col_ptr[j + 1] = K_.col_ptr[j] + int(c.size());
+    }
+    K_.row.reserve(K_.col_ptr[n]);
+    for (int j = 0; j < n; ++j) K_.row.insert(K_.row.end(), cols[j].begin(), cols[j].end());
+    K_.value.assign(K_.row.size(), 0.0);
+    K_.pattern_id = ++pattern_rebuilds_;
+    // Scatter entries. Upper: local (i, j) -> the slot of (min, max), the mirrored local entry
+    // left out so symmetric blocks are added once. Full: local (i, j) -> (I, J), every entry.
+    for (std::size_t c = 0; c < contribs.size(); ++c) {
+      auto& map = maps[c];
+      const int groups = int(map.group_dof_offset.size()) - 1;
+      map.group_entry_offset.assign(1, 0);
+      long stored = 0;  // entries of the groups' blocks (upper triangles unless full)
+      for (int g = 0; g < groups; ++g) {
+        const long m = map.group_dof_offset[g + 1] - map.group_dof_offset[g];
+        stored += full ? m * m : m * (m + 1) / 2;
+      }
+      map.local.reserve(stored);
+      map.pos.reserve(stored);
+      std::vector<std::pair<int, int>> rows;  // (equation, local index) of a group, by equation
+      std::vector<int> compact;  // CSC position -> index into tied_slot (tied contributions only)
+      for (int g = 0; g < groups; ++g) {
+        const int d0 = map.group_dof_offset[g];
+        const int m = map.group_dof_offset[g + 1] - d0;
+        if (!map.group_tied.empty() && map.group_tied[g] >= 0) {
+          // T^T K T: local (i, j) adds w_i w_j K_ij to every (I, J) of the two DOFs' equation
+          // terms; unless full, only I <= J is kept, the rest is the same number mirrored.
+          if (compact.empty()) compact.assign(K_.value.size(), -1);
+          if (map.tied_begin.empty()) map.tied_begin.push_back(0);
+          map.group_tied[g] = int(map.tied_begin.size()) - 1;
+          group_terms(map.dof.data() + d0, m);
+          for (int i = 0; i < m; ++i)
+            for (int j = 0; j < m; ++j)
+              for (const auto& [I, wi] : terms[i])
+                for (const auto& [J, wj] : terms[j]) {
+                  if (!full && I > J) continue;
+                  const int p = K_.find(I, J);
+                  if (compact[p] < 0) {
+                    compact[p] = int(map.tied_slot.size());
+                    map.tied_slot.push_back(p);
+                  }
+                  map.tied_k.push_back(i * m + j);
+                  map.tied_c.push_back(compact[p]);
+                  map.tied_w.push_back(wi * wj);
+                }
+          map.tied_begin.push_back(long(map.tied_k.size()));
+          map.group_entry_offset.push_back(long(map.pos.size()));
+          continue;
+        }
+        rows.clear();
+        for (int i = 0; i < m; ++i)
+          if (const int I = model_.equation(map.dof[d0 + i]); I >= 0) rows.push_back({I, i});
+        std::sort(rows.begin(), rows.end());
+        for (int j = 0; j < m; ++j) {
+          const int J = model_.equation(map.dof[d0 + j]);
+          if (J < 0) continue;
+          // Upper triangle only (unless full): the mirrored local entry (I > J) is the same
+          // number. The group's rows are found by one walk down the sorted column. A node listed
+          // twice in a group maps several local entries onto one slot, all added.
+          int p = K_.col_ptr[J];
+          for (const auto& [I, i] : rows) {
+            if (!full && I > J) break;
+            while (K_.row[p] < I) ++p;
+            map.local.push_back(i * m + j);
+            map.pos.push_back(p);
+          }
+        }
+        map.group_entry_offset.push_back(long(map.pos.size()));
+      }
     }
   }
-  M_ = K_;
-  M_.set_zero();
+  // The mass matrix takes the pattern when first used (mass() copies it): one copy of ~10^7
+  // entries per rebuild less, which the integrators (Inertia) never use.
+  M_ = SparseMatrix{};
   work_ = K_;
   assembly_->versions.clear();
   for (auto* c : contribs) assembly_->versions.push_back(c->topology_version());
