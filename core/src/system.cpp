@@ -45,10 +45,12 @@ class ScatterSink final : public LocalSink {
     if (K && K_) {
       const int tied = map_.group_tied.empty() ? -1 : map_.group_tied[group];
       if (tied < 0) {
-        const int* local = map_.local.data();
-        const int* pos = map_.pos.data();
-        for (long e = map_.group_entry_offset[group]; e < map_.group_entry_offset[group + 1]; ++e)
-          K_[pos[e]] += K[local[e]];
+        for (long r = map_.group_run_offset[group]; r < map_.group_run_offset[group + 1]; ++r) {
+          const ContributionMap::Run& run = map_.runs[r];
+          double* to = K_ + run.pos;
+          const double* from = K + run.local;
+          for (int k = 0; k < run.len; ++k) to[k] += from[std::size_t(k) * m];
+        }
       } else {
         std::lock_guard<std::mutex> lock(tied_mutex_);
         for (long e = map_.tied_begin[tied]; e < map_.tied_begin[tied + 1]; ++e)
@@ -208,14 +210,7 @@ void System::rebuild_pattern() {
     for (std::size_t c = 0; c < contribs.size(); ++c) {
       auto& map = maps[c];
       const int groups = int(map.group_dof_offset.size()) - 1;
-      map.group_entry_offset.assign(1, 0);
-      long stored = 0;  // entries of the groups' blocks (upper triangles unless full)
-      for (int g = 0; g < groups; ++g) {
-        const long m = map.group_dof_offset[g + 1] - map.group_dof_offset[g];
-        stored += full ? m * m : m * (m + 1) / 2;
-      }
-      map.local.reserve(stored);
-      map.pos.reserve(stored);
+      map.group_run_offset.assign(1, 0);
       std::vector<std::pair<int, int>> rows;  // (equation, local index) of a group, by equation
       std::vector<int> compact;  // CSC position -> index into tied_slot (tied contributions only)
       for (int g = 0; g < groups; ++g) {
@@ -243,7 +238,7 @@ void System::rebuild_pattern() {
                   map.tied_w.push_back(wi * wj);
                 }
           map.tied_begin.push_back(long(map.tied_k.size()));
-          map.group_entry_offset.push_back(long(map.pos.size()));
+          map.group_run_offset.push_back(long(map.runs.size()));
           continue;
         }
         rows.clear();
@@ -260,11 +255,10 @@ void System::rebuild_pattern() {
           for (const auto& [I, i] : rows) {
             if (!full && I > J) break;
             while (K_.row[p] < I) ++p;
-            map.local.push_back(i * m + j);
-            map.pos.push_back(p);
+            map.add_entry(i * m + j, p, m);
           }
         }
-        map.group_entry_offset.push_back(long(map.pos.size()));
+        map.group_run_offset.push_back(long(map.runs.size()));
       }
     }
   }

@@ -23,7 +23,8 @@ void build_untied_pattern(const Model& model, const std::vector<Contribution*>& 
       if (model.equation(f + k) >= 0) rank[f + k] = nfree[a]++;
   }
   // Every contribution's groups in turn, their DOF lists, and the groups of each node.
-  maps.assign(contribs.size(), {});
+  maps.resize(contribs.size());
+  for (auto& map : maps) map.clear();
   std::vector<const int*> group_nodes;
   std::vector<int> group_size, incidence_ptr(num_nodes + 1, 0);
   for (std::size_t c = 0; c < contribs.size(); ++c) {
@@ -75,8 +76,7 @@ void build_untied_pattern(const Model& model, const std::vector<Contribution*>& 
   }
   // Columns: a node's coupled nodes' free DOFs (upper: those of nodes before it and its own up
   // to the diagonal); an equation of an uncoupled node keeps its diagonal only.
-  K = SparseMatrix{};
-  K.n = n;
+  K.n = n;  // the arrays keep their storage (see ContributionMap::clear)
   K.storage = full ? SparseMatrix::Storage::Full : SparseMatrix::Storage::Upper;
   K.col_ptr.assign(n + 1, 0);
   for (int b = 0; b < num_nodes; ++b) {
@@ -116,14 +116,7 @@ void build_untied_pattern(const Model& model, const std::vector<Contribution*>& 
   int gid = 0;
   for (auto& map : maps) {
     const int groups = int(map.group_dof_offset.size()) - 1;
-    long stored = 0;
-    for (int g = 0; g < groups; ++g) {
-      const long m = map.group_dof_offset[g + 1] - map.group_dof_offset[g];
-      stored += full ? m * m : m * (m + 1) / 2;
-    }
-    map.local.reserve(stored);
-    map.pos.reserve(stored);
-    map.group_entry_offset.assign(1, 0);
+    map.group_run_offset.assign(1, 0);
     for (int g = 0; g < groups; ++g, ++gid) {
       const int* nodes = group_nodes[gid];
       const int s = group_size[gid];
@@ -149,11 +142,10 @@ void build_untied_pattern(const Model& model, const std::vector<Contribution*>& 
         const int* o = offset.data() + std::size_t(local_node[j]) * s;
         for (const auto& [I, i] : rows) {
           if (!full && I > J) break;
-          map.local.push_back(i * m + j);
-          map.pos.push_back(start + o[local_node[i]] + rank[dof[i]]);
+          map.add_entry(i * m + j, start + o[local_node[i]] + rank[dof[i]], m);
         }
       }
-      map.group_entry_offset.push_back(long(map.pos.size()));
+      map.group_run_offset.push_back(long(map.runs.size()));
     }
   }
 }
