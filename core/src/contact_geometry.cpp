@@ -193,27 +193,47 @@ void ContactGeometry::spread(const VertexStencil& s, const StateView& state, con
                              std::vector<double>& f, std::vector<double>& K) {
   const int n = int(s.nodes.size());
   const int count = n ? int(s.weight.size() / n) : 0;
-  std::vector<int> offset(n + 1, 0);
-  for (int a = 0; a < n; ++a) offset[a + 1] = offset[a] + state.dofs(s.nodes[a]);
+  // Each node's nonzero weights (vertex, weight), vertices ascending: a sheet vertex weighs
+  // only its one-ring, so most (node, vertex) weights are zero, and the block loop below visits
+  // only the nonzero ones, in the order of the full loop, so every sum is the same bit for bit.
+  // (At the paper's size the full loop over n^2 count^2 weight pairs was a third of the
+  // narrow phase.)
+  constexpr int on_stack = 64;
+  int offset_buf[on_stack + 1], first_buf[on_stack + 1];
+  std::pair<int, double> nz_buf[4 * on_stack];
+  std::vector<int> offset_heap, first_heap;
+  std::vector<std::pair<int, double>> nz_heap;
+  const bool small = n <= on_stack && std::size_t(n) * count <= 4 * on_stack;
+  if (!small) offset_heap.resize(n + 1), first_heap.resize(n + 1), nz_heap.resize(std::size_t(n) * count);
+  int* offset = small ? offset_buf : offset_heap.data();
+  int* first = small ? first_buf : first_heap.data();
+  std::pair<int, double>* nz = small ? nz_buf : nz_heap.data();
+  offset[0] = 0;
+  first[0] = 0;
+  for (int a = 0; a < n; ++a) {
+    offset[a + 1] = offset[a] + state.dofs(s.nodes[a]);
+    first[a + 1] = first[a];
+    for (int c = 0; c < count; ++c)
+      if (const double w = s.weight[c * n + a]; w != 0.0) nz[first[a + 1]++] = {c, w};
+  }
   const int m = offset[n];
   f.assign(m, 0.0);
   if (H) K.assign(std::size_t(m) * m, 0.0);
   for (int a = 0; a < n; ++a)
-    for (int c = 0; c < count; ++c) {
-      const double w = s.weight[c * n + a];
-      if (w == 0.0) continue;
+    for (int p = first[a]; p < first[a + 1]; ++p) {
+      const auto [c, w] = nz[p];
       for (int i = 0; i < 3; ++i) f[offset[a] + i] += w * g[3 * c + i];
     }
   if (!H) return;
   const int hm = 3 * count;
   for (int a = 0; a < n; ++a)
     for (int b = 0; b < n; ++b)
-      for (int c = 0; c < count; ++c) {
-        const double wa = s.weight[c * n + a];
-        if (wa == 0.0) continue;
-        for (int d = 0; d < count; ++d) {
-          const double w = wa * s.weight[d * n + b];
+      for (int p = first[a]; p < first[a + 1]; ++p) {
+        const auto [c, wa] = nz[p];
+        for (int q = first[b]; q < first[b + 1]; ++q) {
+          const double w = wa * nz[q].second;
           if (w == 0.0) continue;
+          const int d = nz[q].first;
           for (int i = 0; i < 3; ++i)
             for (int j = 0; j < 3; ++j)
               K[std::size_t(offset[a] + i) * m + offset[b] + j] += w * H[std::size_t(3 * c + i) * hm + 3 * d + j];
