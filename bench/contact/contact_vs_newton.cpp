@@ -20,6 +20,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -48,10 +49,21 @@ namespace {
 constexpr double R = 0.010, r = 0.0005, h = 0.0005;
 
 // Process CPU time (all threads, BLAS included): the machine is shared, wall time is not ours.
+// `--clock wall` times in wall time instead (what threads shorten).
+bool wall_clock = false;
 double now() {
   timespec ts;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  clock_gettime(wall_clock ? CLOCK_MONOTONIC : CLOCK_PROCESS_CPUTIME_ID, &ts);
   return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
+
+// FNV-1a over the bytes of a vector: `--hash 1` prints it for the residual, the tangent and the
+// first correction, so two builds can be checked bit for bit.
+std::uint64_t hash_bytes(const std::vector<double>& v) {
+  std::uint64_t h = 1469598103934665603ull;
+  const auto* p = reinterpret_cast<const unsigned char*>(v.data());
+  for (std::size_t i = 0; i < v.size() * sizeof(double); ++i) h = (h ^ p[i]) * 1099511628211ull;
+  return h;
 }
 
 double median(std::vector<double> v) {
@@ -140,6 +152,14 @@ struct NullSink : tendril::LocalSink {
   void add_energy(int, double v) override { sum += v; }
 };
 
+// Takes the blocks and drops them (the bodies add from several threads): the element loops
+// cost without the scatter into the matrix.
+struct QuietSink : tendril::LocalSink {
+  explicit QuietSink(bool tangent) { request_.tangent = tangent; }
+  void add(int, const double*, const double*) override {}
+  void add_energy(int, double) override {}
+};
+
 // The contact's tangent pair by pair: the lowest eigenvalue of each pair's block (its
 // translations; rotations carry no contact stiffness without friction), to find which pairs
 // make the tangent indefinite.
@@ -173,7 +193,7 @@ struct PairSpectrumSink : tendril::LocalSink {
 
 int main(int argc, char** argv) {
   int reps = 5, level = 5, elements = 4000;
-  bool diagnose = false, fallback = true;
+  bool diagnose = false, fallback = true, hash = false;
   double dt = 1e-5, overlap = 0.01;
   std::string out = "contact_vs_newton.csv", pairs = "filament-filament, filament-sheet, sheet-sheet";
   for (int i = 1; i + 1 < argc; i += 2) {
@@ -186,6 +206,8 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--pairs")) pairs = argv[i + 1];
     else if (!std::strcmp(argv[i], "--diagnose")) diagnose = std::atoi(argv[i + 1]) != 0;
     else if (!std::strcmp(argv[i], "--ldlt")) fallback = std::atoi(argv[i + 1]) != 0;
+    else if (!std::strcmp(argv[i], "--hash")) hash = std::atoi(argv[i + 1]) != 0;
+    else if (!std::strcmp(argv[i], "--clock")) wall_clock = !std::strcmp(argv[i + 1], "wall");
     else {
       std::fprintf(stderr, "unknown option %s\n", argv[i]);
       return 2;
@@ -237,6 +259,7 @@ integrator: {type: static, method: load, steps: 1}
   std::printf("equations %d, set-up %.3g s CPU, peak memory %.3g GB\n", sys.num_equations(), now() - t_start,
               peak_rss_gb());
   std::vector<double> t_search, t_narrow, t_asm, t_fact, t_solve;
+  std::vector<std::vector<double>> t_bodies;
   std::vector<double> x(size_t(sys.num_equations()));
   tendril::dynamics::Inertia inertia;
   double active[3] = {0, 0, 0}, deepest[3] = {0, 0, 0};
@@ -252,6 +275,13 @@ integrator: {type: static, method: load, steps: 1}
     t0 = now();
     contact->evaluate(s->model.view(), sink);
     const double narrow = now() - t0;
+    std::vector<double> body_times;  // each body's evaluate with tangent, into a QuietSink
+    for (const auto& body : s->model.bodies()) {
+      QuietSink quiet(true);
+      t0 = now();
+      body.element->evaluate(s->model.view(), quiet);
+      body_times.push_back(now() - t0);
+    }
     t0 = now();
     sys.evaluate(true);
     const double assembly = now() - t0;
@@ -341,6 +371,9 @@ integrator: {type: static, method: load, steps: 1}
       double dx = 0;
       for (double v : x) dx = std::max(dx, std::abs(v));
       std::printf("first Newton correction: max |dx| %.3g (m or rad)\n", dx);
+      if (hash)
+        std::printf("hash: residual %016llx, tangent %016llx, correction %016llx\n", (unsigned long long)hash_bytes(b),
+                    (unsigned long long)hash_bytes(sys.tangent().value), (unsigned long long)hash_bytes(x));
     }
     sys.reject_step();
     if (!fr.ok) {
@@ -352,8 +385,13 @@ integrator: {type: static, method: load, steps: 1}
     std::printf("rep %d: search %.4g s, narrow %.4g s, assembly %.4g s, factorization %.4g s, solve %.4g s, "
                 "peak memory %.3g GB\n",
                 k, search, narrow, assembly, factor, solve, peak_rss_gb());
+    std::printf("rep %d: element loops without the scatter:", k);
+    for (std::size_t b = 0; b < body_times.size(); ++b)
+      std::printf(" %s %.4g s", s->model.bodies()[b].name.c_str(), body_times[b]);
+    std::printf("\n");
     std::fflush(stdout);
     if (k == 0) continue;
+    t_bodies.push_back(body_times);
     t_search.push_back(search);
     t_narrow.push_back(narrow);
     t_asm.push_back(assembly);
@@ -379,11 +417,18 @@ integrator: {type: static, method: load, steps: 1}
               tendril::LinearSolver::backend_description().c_str());
   std::printf("median: search %.4g s, narrow %.4g s, assembly %.4g s, factorization %.4g s, solve %.4g s\n",
               median(t_search), median(t_narrow), median(t_asm), median(t_fact), median(t_solve));
+  std::printf("median element loops without the scatter:");
+  for (std::size_t b = 0; b < s->model.bodies().size(); ++b) {
+    std::vector<double> v;
+    for (const auto& t : t_bodies) v.push_back(t[b]);
+    std::printf(" %s %.4g s", s->model.bodies()[b].name.c_str(), median(v));
+  }
+  std::printf("\n");
   std::printf("median ratio (search + narrow) / (assembly + factorization + solve) = %.4g%s\n", median(ratios),
               failed ? " (factorization failed: not valid)" : "");
   std::vector<double> bare_ratios;
   for (int k = 0; k < reps; ++k) bare_ratios.push_back((bare.seconds + t_narrow[k]) / (t_asm[k] + t_fact[k] + t_solve[k]));
   std::printf("with the bare refit + query as the search: ratio %.4g\n", median(bare_ratios));
-  std::printf("peak memory %.3g GB\n", peak_rss_gb());
+  std::printf("peak memory %.3g GB; times in %s\n", peak_rss_gb(), wall_clock ? "wall time" : "process CPU time");
   return failed ? 1 : 0;
 }
