@@ -134,7 +134,8 @@ void build_untied_pattern(const Model& model, const std::vector<Contribution*>& 
       rows.clear();
       for (int i = 0; i < m; ++i)
         if (const int I = model.equation(dof[i]); I >= 0) rows.push_back({I, i});
-      std::sort(rows.begin(), rows.end());
+      // A contact stencil lists its nodes sorted, so its rows come sorted: no sort for those.
+      if (!std::is_sorted(rows.begin(), rows.end())) std::sort(rows.begin(), rows.end());
       for (int j = 0; j < m; ++j) {
         const int J = model.equation(dof[j]);
         if (J < 0) continue;
