@@ -15,7 +15,10 @@
 //   bench_contact_vs_newton [--reps 5] [--level 5] [--elements 4000] [--overlap 0.01] [--dt 1e-5]
 //                           [--pairs "filament-sheet, ..."] [--diagnose 1] [--ldlt 0] [--out contact_vs_newton.csv]
 //   --diagnose 1: the lowest eigenvalue of every contact pair's block against the nodes' inertia;
-//   --ldlt 0: no LDL^T when Cholesky fails (that factorization is then not timed).
+//   --ldlt 0: no LDL^T when Cholesky fails (that factorization is then not timed);
+//   --clock wall: wall time instead of process CPU time; --hash 1: hashes of the residual,
+//   tangent and first correction (two builds bit for bit). Every repetition also times each
+//   body's evaluate into a sink that drops its blocks (the element loops without the scatter).
 #include <sys/resource.h>
 
 #include <algorithm>
