@@ -40,9 +40,9 @@ struct ContributionMap {
   std::vector<int> tied_slot;         // CSC positions the tied groups touch
 
   // Appends entry (local, pos) of the group being mapped (local size m), extending its last
-  // run when the entry continues it.
-  void add_entry(int local, int pos, int m) {
-    if (long(runs.size()) > group_run_offset.back()) {
+  // run when the entry continues it; `open` (false at the group's start) says the group has one.
+  void add_entry(int local, int pos, int m, bool& open) {
+    if (open) {
       Run& r = runs.back();
       if (r.pos + r.len == pos && r.local + r.len * m == local) {
         ++r.len;
@@ -50,6 +50,7 @@ struct ContributionMap {
       }
     }
     runs.push_back({pos, local, 1});
+    open = true;
   }
   // Empties every list but keeps the storage: a rebuild per step reuses it (fresh pages of
   // several hundred MB cost page faults at the paper's size).

@@ -245,6 +245,7 @@ void System::rebuild_pattern() {
         for (int i = 0; i < m; ++i)
           if (const int I = model_.equation(map.dof[d0 + i]); I >= 0) rows.push_back({I, i});
         std::sort(rows.begin(), rows.end());
+        bool open = false;  // the group has a run
         for (int j = 0; j < m; ++j) {
           const int J = model_.equation(map.dof[d0 + j]);
           if (J < 0) continue;
@@ -255,7 +256,7 @@ void System::rebuild_pattern() {
           for (const auto& [I, i] : rows) {
             if (!full && I > J) break;
             while (K_.row[p] < I) ++p;
-            map.add_entry(i * m + j, p, m);
+            map.add_entry(i * m + j, p, m, open);
           }
         }
         map.group_run_offset.push_back(long(map.runs.size()));

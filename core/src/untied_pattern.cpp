@@ -113,6 +113,7 @@ void build_untied_pattern(const Model& model, const std::vector<Contribution*>& 
   // node's columns + the row's rank in its node.
   std::vector<std::pair<int, int>> rows;  // (equation, local index) of a group, by equation
   std::vector<int> local_node, offset;    // group node of each local DOF; offsets of node pairs
+  std::vector<int> row_node, row_rank;    // per row of the group: its group node, its rank there
   int gid = 0;
   for (auto& map : maps) {
     const int groups = int(map.group_dof_offset.size()) - 1;
@@ -128,22 +129,35 @@ void build_untied_pattern(const Model& model, const std::vector<Contribution*>& 
       offset.assign(std::size_t(s) * s, 0);
       for (int bj = 0; bj < s; ++bj) {
         const auto first = adj.begin() + adj_ptr[nodes[bj]], last = adj.begin() + adj_ptr[nodes[bj] + 1];
-        for (int ai = 0; ai < s; ++ai)
-          if (full || nodes[ai] <= nodes[bj]) offset[bj * s + ai] = adj_row[std::lower_bound(first, last, nodes[ai]) - adj.begin()];
+        auto from = first;  // while the group's nodes ascend (contact stencils), search on from the last one
+        int previous = -1;
+        for (int ai = 0; ai < s; ++ai) {
+          const int a = nodes[ai];
+          if (!full && a > nodes[bj]) continue;
+          if (a < previous) from = first;
+          from = std::lower_bound(from, last, a);
+          previous = a;
+          offset[bj * s + ai] = adj_row[from - adj.begin()];
+        }
       }
       rows.clear();
       for (int i = 0; i < m; ++i)
         if (const int I = model.equation(dof[i]); I >= 0) rows.push_back({I, i});
       // A contact stencil lists its nodes sorted, so its rows come sorted: no sort for those.
       if (!std::is_sorted(rows.begin(), rows.end())) std::sort(rows.begin(), rows.end());
+      const int nr = int(rows.size());
+      row_node.resize(nr);
+      row_rank.resize(nr);
+      for (int r = 0; r < nr; ++r) row_node[r] = local_node[rows[r].second], row_rank[r] = rank[dof[rows[r].second]];
+      bool open = false;  // the group has a run
       for (int j = 0; j < m; ++j) {
         const int J = model.equation(dof[j]);
         if (J < 0) continue;
         const int start = K.col_ptr[J];
         const int* o = offset.data() + std::size_t(local_node[j]) * s;
-        for (const auto& [I, i] : rows) {
-          if (!full && I > J) break;
-          map.add_entry(i * m + j, start + o[local_node[i]] + rank[dof[i]], m);
+        for (int r = 0; r < nr; ++r) {
+          if (!full && rows[r].first > J) break;
+          map.add_entry(rows[r].second * m + j, start + o[row_node[r]] + row_rank[r], m, open);
         }
       }
       map.group_run_offset.push_back(long(map.runs.size()));
