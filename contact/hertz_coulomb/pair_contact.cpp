@@ -9,6 +9,7 @@
 #include "point_triangle.hpp"
 #include "primitive_distance.hpp"
 #include "segment_distance.hpp"
+#include "sheet_pair.hpp"
 
 namespace tendril::hertz_coulomb {
 
@@ -97,6 +98,27 @@ void for_each_capsule_sample(const PairLag& lag, const PairLaw& law, const Vec3*
       k.radius_b);
 }
 
+// The samples of a sheet–sheet pair: each triangle's rule points against the other triangle,
+// with half their weights (sheet_pair.hpp). f(closest pair, the sample's law, its share). A
+// sample's Hertz constant is share * k and its dashpot the pair's scaled by the share (the
+// coefficient, or the effective mass of the restitution form), so that at uniform overlap the
+// samples add up to the single contact the pair was before, dashpot included.
+PairLaw sheet_sample_law(const PairLaw& law, double share) {
+  PairLaw s = law;
+  s.damping.coefficient *= share;
+  s.effective_mass *= share;
+  return s;
+}
+template <class F>
+void for_each_sheet_sample(const PairLaw& law, const Vec3* x, F&& f) {
+  for (const SheetSample& q : sheet_rule()) {
+    const double share = 0.5 * q.weight;
+    const PairLaw ql = sheet_sample_law(law, share);
+    f(sheet_sample_on_a(q, x), ql, share);
+    f(sheet_sample_on_b(q, x), ql, share);
+  }
+}
+
 // The friction data of a set of touching contacts: their load centre.
 struct LoadCentre {
   double force = 0, stiffness = 0, line_k = 0;
@@ -144,6 +166,23 @@ PairLag begin_line_step(const PairLaw& law, const Vec3* x, const Vec3* v) {
     centre.add(p, w * law.k, w, law.effective_radius, law, v, 5);
   });
   centre.into(lag, 5);
+  return lag;
+}
+
+// Sheet–sheet: friction at the samples' load centre; not touching, the nearest sample's points.
+PairLag begin_sheet_pair_step(const PairLaw& law, const Vec3* x, const Vec3* v) {
+  PairLag lag;
+  double nearest = INFINITY;
+  LoadCentre centre;
+  for_each_sheet_sample(law, x, [&](const ClosestPair& p, const PairLaw& ql, double share) {
+    if (p.distance > 0 && p.distance < nearest) {
+      nearest = p.distance;
+      lag.weights = p.c;
+      lag.friction.normal = (p.point_a - p.point_b) / p.distance;
+    }
+    centre.add(p, share * law.k, share, law.effective_radius, ql, v, 6);
+  });
+  centre.into(lag, 6);
   return lag;
 }
 
@@ -264,7 +303,25 @@ void evaluate_line(const PairLaw& law, const PairLag& lag, const Vec3* x, const 
   r.delta = std::isfinite(deepest) ? deepest : law.offset - distance_lower_bound(PairType::capsule_sheet, x);
 }
 
-// The point law of a capsule–capsule or sheet–sheet pair.
+// The normal part of a sheet–sheet pair: the sum over both triangles' samples.
+void evaluate_sheet_pair(const PairLaw& law, const Vec3* x, const Vec3* v, PairResult& r) {
+  const int n = 6;
+  if (!may_touch(PairType::sheet_sheet, x, law.offset)) {
+    r.delta = law.offset - distance_lower_bound(PairType::sheet_sheet, x);
+    return;
+  }
+  const Eigen::VectorXd vel = v ? stacked(v, n) : Eigen::VectorXd();
+  NormalPart part(3 * n);
+  double deepest = -INFINITY;
+  for_each_sheet_sample(law, x, [&](const ClosestPair& p, const PairLaw& ql, double share) {
+    deepest = std::max(deepest, law.offset - p.distance);
+    part.add(p, share * law.k, ql, x, v, v ? &vel : nullptr, n);
+  });
+  part.into(r);
+  r.delta = deepest;
+}
+
+// The point law of a capsule–capsule pair (where it crosses).
 void evaluate_point(PairType type, const PairLaw& law, const Vec3* x, const Vec3* v, PairResult& r) {
   const int n = pair_vertices(type);
   if (!may_touch(type, x, law.offset)) {
@@ -327,9 +384,8 @@ Vec3 relative_position(const PairLag& lag, const Vec3* x, int vertices) {
 
 PairLag begin_pair_step(PairType type, const PairLaw& law, const Vec3* x, const Vec3* v, const ClosestPair* known) {
   if (type == PairType::capsule_sheet) return begin_line_step(law, x, v);
-  const ClosestPair pair = known ? *known : closest(type, x);
-  if (type == PairType::capsule_capsule) return begin_capsule_pair_step(law, x, v, pair);
-  return begin_point_step(type, law, pair, v);
+  if (type == PairType::sheet_sheet) return begin_sheet_pair_step(law, x, v);
+  return begin_capsule_pair_step(law, x, v, known ? *known : closest(type, x));
 }
 
 Sections pair_sections(PairType type, const PairLag& lag, double radius_a, double radius_b, const bool* rotates,
@@ -394,7 +450,7 @@ PairResult evaluate_pair(PairType type, const PairLaw& law, const PairLag& lag, 
 
   if (type == PairType::capsule_sheet) evaluate_line(law, lag, x, v, r);
   else if (type == PairType::capsule_capsule) evaluate_capsule_pair(law, lag, x, v, r);
-  else evaluate_point(type, law, x, v, r);
+  else evaluate_sheet_pair(law, x, v, r);
 
   if (lag.touching && law.mu.mu_s > 0 && lag.friction.normal_force > 0) {
     r.friction_evaluated = true;

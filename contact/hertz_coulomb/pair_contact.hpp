@@ -62,12 +62,15 @@ struct PairLag {
   // load centre: weights, normal and normal force are the samples' force-weighted means and sums.
   // Capsule–capsule pairs: both capsules' samples, and the blend at the step's beginning
   // (capsule_pair.hpp); friction acts at the load centre of the blended point and line laws.
+  // Sheet–sheet pairs: both triangles' fixed quadrature points (sheet_pair.hpp, nothing to keep);
+  // friction acts at their load centre as for the capsule's samples.
   CapsuleSampling sampling, sampling_b;
   double line_stiffness = 0;  // sum of the touching samples' Hertz constants (the exact friction form's F_n(d))
 };
 
 // v: vertex velocities (may be null: no damping contribution). known: closest(type, x) when the
-// caller has it already (may be null; a capsule–sheet pair uses its samples instead).
+// caller has it already (may be null; capsule–sheet and sheet–sheet pairs use their samples
+// instead).
 PairLag begin_pair_step(PairType type, const PairLaw& law, const Vec3* x, const Vec3* v,
                         const ClosestPair* known = nullptr);
 
