@@ -124,6 +124,50 @@ bodies:
 interactions:
   - {type: hertz_coulomb, material: {E: [1.0e6]}}
 )", 2e-3});
+  // A fold's crest on a sheet: a cylinder patch (R = 0.5, 10 degrees per row) whose crest row,
+  // a line of vertices and edges, presses 3 mm into a flat sheet above it. There the closest
+  // features of the two triangles' meshes (a crest vertex over a face, a crest edge across an
+  // edge) switch, where the single-point law kinked; the samples (sheet_pair.hpp) do not. The
+  // crest's limit points lie R (1 - cos 10 deg) / 3 = 2.53 mm below the nodes: z = 0.497468.
+  // Without and with stick friction at the samples' load centre.
+  const std::string crest = R"(
+bodies:
+  - name: fold
+    element: loop_shell
+    mesh: {generator: cylinder_patch, radius: 0.5, length: 0.6, opening: 40, elements: [3, 4], ghost_layers: 1}
+    material: {E: 1.0e6, nu: 0.3}
+    thickness: 0.02
+    edges: none
+  - name: flat
+    element: loop_shell
+    mesh: {generator: rectangle, size: [0.4, 0.3], elements: [3, 3], ghost_layers: 1, origin: [0.1, -0.15, 0.514468]}
+    material: {E: 1.0e6, nu: 0.3}
+    thickness: 0.02
+    edges: none
+interactions:
+)";
+  r.add_sample("hertz_coulomb", {"sheet_crest_on_sheet", crest + "  - {type: hertz_coulomb, material: {E: [1.0e6]}}\n", 1e-3});
+  r.add_sample("hertz_coulomb", {"sheet_crest_on_sheet_friction",
+                                 crest + "  - {type: hertz_coulomb, material: {E: [1.0e6]}, friction: {mu_s: 0.5}}\n", 1e-3,
+                                 false});
+  // The stacked sheets with stick friction.
+  r.add_sample("hertz_coulomb", {"stacked_sheets_friction", R"(
+bodies:
+  - name: lower
+    element: loop_shell
+    mesh: {generator: rectangle, size: [1.0, 1.0], elements: [3, 3], ghost_layers: 1, origin: [-0.5, -0.5, 0]}
+    material: {E: 1.0e6, nu: 0.3}
+    thickness: 0.02
+    edges: none
+  - name: upper
+    element: loop_shell
+    mesh: {generator: rectangle, size: [0.8, 0.7], elements: [3, 3], ghost_layers: 1, origin: [-0.3, -0.4, 0.017]}
+    material: {E: 1.0e6, nu: 0.3}
+    thickness: 0.02
+    edges: none
+interactions:
+  - {type: hertz_coulomb, material: {E: [1.0e6]}, friction: {mu_s: 0.5}}
+)", 2e-3, false});
   // The crossed beams with stick friction (its anchors are fixed in space: no rigid-motion check).
   r.add_sample("hertz_coulomb", {"crossed_beams_friction", R"(
 bodies:
