@@ -102,7 +102,8 @@ void for_each_capsule_sample(const PairLag& lag, const PairLaw& law, const Vec3*
 // with half their weights (sheet_pair.hpp). f(closest pair, the sample's law, its share). A
 // sample's Hertz constant is share * k and its dashpot the pair's scaled by the share (the
 // coefficient, or the effective mass of the restitution form), so that at uniform overlap the
-// samples add up to the single contact the pair was before, dashpot included.
+// samples add up to the single contact the pair was before, dashpot included (and the deep
+// barrier, which is proportional to k).
 PairLaw sheet_sample_law(const PairLaw& law, double share) {
   PairLaw s = law;
   s.damping.coefficient *= share;
@@ -317,6 +318,26 @@ void evaluate_sheet_pair(const PairLaw& law, const Vec3* x, const Vec3* v, PairR
     deepest = std::max(deepest, law.offset - p.distance);
     part.add(p, share * law.k, ql, x, v, v ? &vel : nullptr, n);
   });
+  // The crossing guard (sheet_pair.hpp): a barrier on the closest pair of the two triangles
+  // where their middle surfaces come within a tenth of the thinner sheet's thickness.
+  if (law.barrier.reach > 0) {
+    const DeepBarrier guard = sheet_crossing_guard(law.offset, std::min(law.size_a, law.size_b));
+    if (distance_lower_bound(PairType::sheet_sheet, x) < guard.reach) {
+      const ClosestPair pair = closest(PairType::sheet_sheet, x);
+      const double delta = law.offset - pair.distance;
+      const HertzResponse b = deep_barrier(guard, law.k, law.offset, delta);
+      if (pair.distance > 0 && b.force > 0) {
+        const DistanceDerivatives d = distance_derivatives(pair, x);
+        part.active = true;
+        part.energy += b.energy;
+        part.normal_force += b.force;
+        part.force += b.force * d.gradient;
+        part.elastic_force += b.force * d.gradient;
+        part.stiffness += b.stiffness * d.gradient * d.gradient.transpose() - b.force * d.hessian;
+        deepest = std::max(deepest, delta);
+      }
+    }
+  }
   part.into(r);
   r.delta = deepest;
 }

@@ -5,16 +5,17 @@
 namespace tendril::hertz_coulomb {
 
 const std::array<SheetSample, sheet_rule_points>& sheet_rule() {
-  // D. A. Dunavant, Int. J. Numer. Meth. Eng. 21 (1985) 1129, degree 4.
-  constexpr double a = 0.445948490915965, wa = 0.223381589678011;
-  constexpr double c = 0.091576213509771, wc = 1.0 / 3.0 - wa;  // 0.109951743655322: the sum is 1
+  // The 7-point rule of degree 3 (vertices 1/20, edge midpoints 2/15, centroid 9/20; e.g.
+  // Zienkiewicz & Taylor, The Finite Element Method, vol. 1, table 5.3 of triangle rules).
+  constexpr double wv = 1.0 / 20, wm = 2.0 / 15, wc = 9.0 / 20, t = 1.0 / 3;
   static const std::array<SheetSample, sheet_rule_points> rule = {{
-      {{1 - 2 * a, a, a}, wa},
-      {{a, 1 - 2 * a, a}, wa},
-      {{a, a, 1 - 2 * a}, wa},
-      {{1 - 2 * c, c, c}, wc},
-      {{c, 1 - 2 * c, c}, wc},
-      {{c, c, 1 - 2 * c}, wc},
+      {{1, 0, 0}, wv},
+      {{0, 1, 0}, wv},
+      {{0, 0, 1}, wv},
+      {{0.5, 0.5, 0}, wm},
+      {{0, 0.5, 0.5}, wm},
+      {{0.5, 0, 0.5}, wm},
+      {{t, t, t}, wc},
   }};
   return rule;
 }
@@ -49,6 +50,11 @@ ClosestPair sheet_sample_on_b(const SheetSample& s, const Vec3* x) {
   r.feature_a = q.feature_b;
   r.feature_b = Feature::face;
   return r;
+}
+
+DeepBarrier sheet_crossing_guard(double offset, double h_min) {
+  // delta_0 = offset - h_min / 10; start is delta_0 over min(r, h) (deep_barrier.hpp).
+  return make_deep_barrier(offset, h_min, (offset - 0.1 * h_min) / h_min, 1.0);
 }
 
 }  // namespace tendril::hertz_coulomb

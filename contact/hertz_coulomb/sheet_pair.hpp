@@ -8,14 +8,30 @@
 // instead: fixed quadrature points of each triangle (barycentric points, weights summing to 1),
 // each a Hertz contact against the other triangle by the point–triangle distance, which is C¹
 // while it is positive; half of each side's sum, so the law is symmetric in the two triangles:
-//   E = 1/2 sum_{q on a} w_q E_H(delta_q) + 1/2 sum_{q on b} w_q E_H(delta_q).
-// Every sample's overlap enters from zero, so the sum is C¹ in the vertices. Two parallel
+//   E = 1/2 sum_{q on a} w_q E(delta_q) + 1/2 sum_{q on b} w_q E(delta_q),
+// E Hertz's energy plus the deep barrier (deep_barrier.hpp), both proportional to k. Every
+// sample's overlap enters from zero, so the sum is C¹ in the vertices. Two parallel aligned
 // triangles at uniform overlap delta carry k delta^(3/2), the single point's (R* = sqrt(h_a h_b)/2
-// is kept: hertz.hpp); a vertex of one triangle poking into the other's face, with no sample near
-// it, carries nothing (a sheet presents its surface, not its mesh's vertices).
+// is kept: hertz.hpp).
+//
+// The samples include the vertices and the edges' midpoints: with six points inside the face
+// (Dunavant's degree-4 rule, tried first) the level-2 ring-in-sheet run went on to t = 1.0923 s
+// and stopped there (dt below dt_min, 47 refusals) on two triangles 13 degrees apart whose middle
+// surfaces had met on a line near their edges, between the edges and the outer samples, every
+// sample still 0.16 mm (h/3) from the other plane: no sample's deep barrier saw it. The barrier
+// on the triangle–triangle distance instead stops that, but brings back the kink in deep contact
+// (Newton cycled at t = 0.9656 s). A straight edge comes closest to a plane at an end, so vertex
+// samples stop an edge dipping through a face. What is left is an edge passing through the other
+// triangle near its edge: at t = 1.0920 s an edge of one triangle, its end beyond the other's
+// edge, pierced the other's face (26 degrees apart, every sample at 0.15 mm or more), and the run
+// stopped the same way. So a crossing guard is added: the deep barrier's law on the
+// triangle–triangle distance, acting only where the middle surfaces come within a tenth of the
+// thinner sheet's thickness (start 0.9, strength 1). It keeps the old law's kink there, but only
+// there, in a pair about to cross, which with the samples alone ends the run.
 #include <array>
 
 #include "closest_pair.hpp"
+#include "deep_barrier.hpp"
 
 namespace tendril::hertz_coulomb {
 
@@ -25,14 +41,18 @@ struct SheetSample {
   double weight;
 };
 
-// Dunavant's 6-point rule (degree 4; all points inside, weights summing to 1). Six rather than
-// three so that a triangle half over another's edge still has its load spread over its face.
-inline constexpr int sheet_rule_points = 6;
+// Seven points of degree 3: the vertices, the edges' midpoints and the centroid, weights summing
+// to 1 (a triangle's edge and vertices are sampled, see above).
+inline constexpr int sheet_rule_points = 7;
 const std::array<SheetSample, sheet_rule_points>& sheet_rule();
 
 // Sample s of triangle a (x0 x1 x2) against triangle b (x3 x4 x5), and of b against a, both in
 // the pair's vertex order with x = p_a - p_b.
 ClosestPair sheet_sample_on_a(const SheetSample& s, const Vec3* x);
 ClosestPair sheet_sample_on_b(const SheetSample& s, const Vec3* x);
+
+// The crossing guard's barrier for a pair of offset (h_a + h_b)/2 and thinner thickness h_min:
+// from middle surfaces h_min / 10 apart.
+DeepBarrier sheet_crossing_guard(double offset, double h_min);
 
 }  // namespace tendril::hertz_coulomb

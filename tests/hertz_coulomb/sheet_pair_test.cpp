@@ -40,24 +40,24 @@ hc::PairResult evaluate(const hc::PairLaw& pl, const std::vector<Vec3>& x, const
   return hc::evaluate_pair(PairType::sheet_sheet, pl, lag, {}, x.data(), v ? v->data() : nullptr);
 }
 
-// Triangle a = triangle b (in z = 0) raised to height z and shifted in its plane.
-std::vector<Vec3> stacked_pair(double z, const Vec3& shift = Vec3::Zero()) {
+// Triangle a = triangle b (in z = 0) raised to height z.
+std::vector<Vec3> stacked_pair(double z) {
   const double e = 4 * h;
   const std::vector<Vec3> b = {{0, 0, 0}, {e, 0.1 * e, 0}, {0.3 * e, 0.9 * e, 0}};
   std::vector<Vec3> x;
-  for (const Vec3& p : b) x.push_back(p + shift + Vec3(0, 0, z));
+  for (const Vec3& p : b) x.push_back(p + Vec3(0, 0, z));
   for (const Vec3& p : b) x.push_back(p);
   return x;
 }
 
 }  // namespace
 
-TEST(SheetPair, TheRulesWeightsSumToOneWithItsPointsInside) {
+TEST(SheetPair, TheRulesWeightsSumToOneWithItsPointsOnTheTriangle) {
   double sum = 0;
   for (const hc::SheetSample& s : hc::sheet_rule()) {
     sum += s.weight;
     EXPECT_NEAR(s.b[0] + s.b[1] + s.b[2], 1.0, 1e-15);
-    for (double b : s.b) EXPECT_GT(b, 0.0);
+    for (double b : s.b) EXPECT_GE(b, 0.0);
   }
   EXPECT_NEAR(sum, 1.0, 1e-15);
 }
@@ -66,9 +66,11 @@ TEST(SheetPair, ParallelTrianglesAtUniformOverlapCarryTheSinglePointsLaw) {
   for (auto [ha, hb] : {std::pair{h, h}, std::pair{h, 0.6 * h}}) {
     const hc::PairLaw pl = law(ha, hb);
     for (double delta : {1e-3 * h, 3e-2 * h}) {
-      // Aligned, and shifted a little in the plane (every sample still over the other face).
-      for (const Vec3& shift : {Vec3(0, 0, 0), Vec3(0.05 * h, 0.03 * h, 0)}) {
-        const std::vector<Vec3> x = stacked_pair(pl.offset - delta, shift);
+      // Aligned (every sample of either triangle over the other, the vertices and edges' midpoints
+      // on its boundary), with a's vertices in b's order and turned by one.
+      for (bool turned : {false, true}) {
+        std::vector<Vec3> x = stacked_pair(pl.offset - delta);
+        if (turned) x = {x[1], x[2], x[0], x[3], x[4], x[5]};
         const hc::PairResult res = evaluate(pl, x);
         ASSERT_TRUE(res.active);
         const double F = pl.k * std::pow(delta, 1.5);
@@ -82,8 +84,8 @@ TEST(SheetPair, ParallelTrianglesAtUniformOverlapCarryTheSinglePointsLaw) {
         for (int k = 0; k < 3; ++k) fa += res.force(3 * k + 2), fb += res.force(3 * k + 11);
         EXPECT_NEAR(fa, F, 1e-10 * F);
         EXPECT_NEAR(fb, -F, 1e-10 * F);
-        if (shift.norm() == 0)  // aligned: the symmetric rule puts a third on every vertex
-          for (int k = 0; k < 3; ++k) EXPECT_NEAR(res.force(3 * k + 2), F / 3, 1e-10 * F);
+        // The symmetric rule puts a third on every vertex.
+        for (int k = 0; k < 3; ++k) EXPECT_NEAR(res.force(3 * k + 2), F / 3, 1e-10 * F);
       }
     }
   }
@@ -205,4 +207,66 @@ TEST(SheetPair, TheLoadMovesContinuouslyWhereTheOldLawsClosestFeaturesSwitch) {
     ASSERT_GT(F, 0);
     hc_test::expect_end_force_continuous_through_parallel(vertex_force, F);
   }
+}
+
+TEST(SheetPair, TheDeepBarrierActsThroughTheSamples) {
+  hc::PairLaw pl = law();
+  pl.barrier = hc::make_deep_barrier(pl.offset, h, 0.5, 1.0);  // the plugin's defaults: from h/2
+  // Uniform deep overlap: the samples' Hertz and barriers add up to the old point law's.
+  for (double delta : {0.6 * h, 0.8 * h}) {
+    const hc::PairResult res = evaluate(pl, stacked_pair(pl.offset - delta));
+    const hc::HertzResponse old = hc::elastic_normal(pl, pl.k, delta);
+    ASSERT_GT(old.force, pl.k * std::pow(delta, 1.5));
+    EXPECT_NEAR(res.normal_force, old.force, 1e-10 * old.force);
+    EXPECT_NEAR(res.energy, old.energy, 1e-10 * old.energy);
+  }
+  // Tilted by 0.2 rad, its vertex a2 0.2 h above b's face: the vertex sample's barrier acts.
+  // Force and tangent are the energy's derivatives there.
+  const std::vector<Vec3> x = straddling_pair(0.2 * h + std::sin(0.2) * (0.4 - 0.4 / 3) * 4 * h, -0.2);
+  const hc::PairLag lag = hc::begin_pair_step(PairType::sheet_sheet, pl, x.data(), nullptr);
+  const hc::PairResult res = hc::evaluate_pair(PairType::sheet_sheet, pl, lag, {}, x.data(), nullptr);
+  EXPECT_NEAR(hc::triangle_triangle(x.data(), x.data() + 3).distance, 0.2 * h, 1e-9 * h);
+  EXPECT_NEAR(res.delta, 0.8 * h, 1e-9 * h);  // the deepest sample is the vertex
+  hc::PairLaw hertz_only = pl;
+  hertz_only.barrier = {};
+  EXPECT_GT(res.normal_force, 1.2 * evaluate(hertz_only, x).normal_force);  // 1.4 times
+  auto energy = [&](const Eigen::VectorXd& q) {
+    const auto y = unstack(q);
+    return hc::evaluate_pair(PairType::sheet_sheet, pl, lag, {}, y.data(), nullptr).energy;
+  };
+  auto force = [&](const Eigen::VectorXd& q) -> Eigen::VectorXd {
+    const auto y = unstack(q);
+    return hc::evaluate_pair(PairType::sheet_sheet, pl, lag, {}, y.data(), nullptr).force;
+  };
+  const Eigen::VectorXd q = stack(x);
+  EXPECT_LT(rel_diff(res.force, -fd_gradient(energy, q, 1e-6 * h)), 1e-6);
+  EXPECT_LT(rel_diff(res.stiffness, -fd_jacobian(force, q, 1e-6 * h)), 1e-5);
+}
+
+TEST(SheetPair, TheCrossingGuardActsWithinATenthOfTheThickness) {
+  hc::PairLaw pl = law();
+  pl.barrier = hc::make_deep_barrier(pl.offset, h, 0.5, 1.0);
+  const hc::DeepBarrier guard = hc::sheet_crossing_guard(pl.offset, h);
+  EXPECT_NEAR(guard.reach, 0.1 * h, 1e-15);
+  // a2 0.05 h above b's face, tilted by 0.2 rad: the guard acts on the closest pair (a2 over the
+  // face) with the samples; force and tangent are the energy's derivatives.
+  const std::vector<Vec3> x = straddling_pair(0.05 * h + std::sin(0.2) * (0.4 - 0.4 / 3) * 4 * h, -0.2);
+  const hc::PairLag lag = hc::begin_pair_step(PairType::sheet_sheet, pl, x.data(), nullptr);
+  const hc::PairResult res = hc::evaluate_pair(PairType::sheet_sheet, pl, lag, {}, x.data(), nullptr);
+  const hc::HertzResponse g = hc::deep_barrier(guard, pl.k, pl.offset, 0.95 * h);
+  ASSERT_GT(g.energy, 0);
+  EXPECT_GT(res.energy, g.energy);
+  auto energy = [&](const Eigen::VectorXd& q) {
+    const auto y = unstack(q);
+    return hc::evaluate_pair(PairType::sheet_sheet, pl, lag, {}, y.data(), nullptr).energy;
+  };
+  auto force = [&](const Eigen::VectorXd& q) -> Eigen::VectorXd {
+    const auto y = unstack(q);
+    return hc::evaluate_pair(PairType::sheet_sheet, pl, lag, {}, y.data(), nullptr).force;
+  };
+  const Eigen::VectorXd q = stack(x);
+  EXPECT_LT(rel_diff(res.force, -fd_gradient(energy, q, 1e-7 * h)), 1e-6);
+  EXPECT_LT(rel_diff(res.stiffness, -fd_jacobian(force, q, 1e-7 * h)), 1e-5);
+  // Beyond its reach it adds nothing (the barrier test above is at 0.2 h).
+  EXPECT_EQ(hc::deep_barrier(guard, pl.k, pl.offset, 0.8 * h).energy, 0.0);
 }
