@@ -10,7 +10,8 @@
 // while it is positive; half of each side's sum, so the law is symmetric in the two triangles:
 //   E = 1/2 sum_{q on a} w_q E(delta_q) + 1/2 sum_{q on b} w_q E(delta_q),
 // E Hertz's energy plus the deep barrier (deep_barrier.hpp), both proportional to k. Every
-// sample's overlap enters from zero, so the sum is C¹ in the vertices. Two parallel aligned
+// sample's overlap enters from zero, so the sum is C¹ in the vertices (but for the guard below,
+// where it acts). Two parallel aligned
 // triangles at uniform overlap delta carry k delta^(3/2), the single point's (R* = sqrt(h_a h_b)/2
 // is kept: hertz.hpp).
 //
@@ -18,15 +19,15 @@
 // (Dunavant's degree-4 rule, tried first) the level-2 ring-in-sheet run went on to t = 1.0923 s
 // and stopped there (dt below dt_min, 47 refusals) on two triangles 13 degrees apart whose middle
 // surfaces had met on a line near their edges, between the edges and the outer samples, every
-// sample still 0.16 mm (h/3) from the other plane: no sample's deep barrier saw it. The barrier
-// on the triangle–triangle distance instead stops that, but brings back the kink in deep contact
+// sample still 0.16 mm (h/3) from the other plane: no sample's deep barrier saw it. The whole
+// barrier (from h/2) on the triangle–triangle distance instead stops that, but brings back the kink in deep contact
 // (Newton cycled at t = 0.9656 s). A straight edge comes closest to a plane at an end, so vertex
 // samples stop an edge dipping through a face. What is left is an edge passing through the other
 // triangle near its edge: at t = 1.0920 s an edge of one triangle, its end beyond the other's
 // edge, pierced the other's face (26 degrees apart, every sample at 0.15 mm or more), and the run
 // stopped the same way. So a crossing guard is added: the deep barrier's law on the
 // triangle–triangle distance, acting only where the middle surfaces come within a tenth of the
-// thinner sheet's thickness (start 0.9, strength 1). It keeps the old law's kink there, but only
+// thinner sheet's thickness (strength 1). It keeps the old law's kink there, but only
 // there, in a pair about to cross, which with the samples alone ends the run.
 #include <array>
 
