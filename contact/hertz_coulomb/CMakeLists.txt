@@ -12,6 +12,6 @@ target_link_libraries(hertz_coulomb_impl PUBLIC tendril_contact_law Eigen3::Eige
 set_target_properties(hertz_coulomb_impl PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
 tendril_add_plugin(hertz_coulomb
-  SOURCES hertz_coulomb_model.cpp hertz_coulomb_plugin.cpp
+  SOURCES hertz_coulomb_model.cpp hertz_coulomb_plugin.cpp conformance_samples.cpp
   TYPES "interaction hertz_coulomb"
   LIBRARIES hertz_coulomb_impl Eigen3::Eigen)
