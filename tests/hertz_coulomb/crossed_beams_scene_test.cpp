@@ -21,7 +21,9 @@ namespace {
 
 const double r = 0.05, E = 1.0e7, nu = 0.3, F = 2.0;
 
-std::string scene(const std::string& pairs = "{sheet_sheet: false}", const std::string& extra = "") {
+// The upper beam at height z over the fixed lower one, pressed down by `force` per node times the
+// time function `scale`; `options` end the interaction's map.
+std::string crossed(const std::string& z, double force, const std::string& scale, const std::string& options) {
   return R"(
 bodies:
   - name: lower
@@ -33,15 +35,19 @@ bodies:
       - {all: true, fix: all}
   - name: upper
     element: reissner_beam
-    mesh: {generator: explicit, nodes: [[0, -0.5, 0.09999], [0, 0.5, 0.09999]], cells: [[0, 1]]}
+    mesh: {generator: explicit, nodes: [[0, -0.5, )" + z + "], [0, 0.5, " + z + R"(]], cells: [[0, 1]]}
     material: {E: 1.0e8, nu: 0.3}
     section: {r: 0.05}
     boundary:
       - {all: true, fix: [ux, uy, rx, ry, rz]}
     loads:
-      - {all: true, force: [0, 0, -)" + tendril::format_double(F) + R"(], scale: {type: linear, slope: 1}}
+      - {all: true, force: [0, 0, -)" + tendril::format_double(force) + "], scale: " + scale + R"(}
 interactions:
-  - {type: hertz_coulomb, material: {E: [1.0e7], nu: [0.3]}, pairs: )" + pairs + extra + R"(}
+  - {type: hertz_coulomb, material: {E: [1.0e7], nu: [0.3]})" + options + "}\n";
+}
+
+std::string scene(const std::string& pairs = "{sheet_sheet: false}", const std::string& extra = "") {
+  return crossed("0.09999", F, "{type: linear, slope: 1}", ", pairs: " + pairs + extra) + R"(
 integrator: {type: static, method: load, steps: 5, tolerance: 1e-12}
 # (The beams' own stiffness sets the solver's round-off floor, 1e-12 * max K_ii: E = 1e8 keeps it
 # at 2e-7 of the load. Their bending does not enter: a capsule is the chord between nodes.)
@@ -252,27 +258,11 @@ TEST(HertzCoulombScene, CrossedBeamsPressedBeyondHertzsReachRestOnTheDeepBarrier
   ASSERT_GT(delta, law.delta0);  // on the barrier
   const double start = law.force(law.delta0) / load;  // the load factor at the starting overlap
 
-  const std::string text = R"(
-bodies:
-  - name: lower
-    element: reissner_beam
-    mesh: {generator: explicit, nodes: [[-0.5, 0, 0], [0.5, 0, 0]], cells: [[0, 1]]}
-    material: {E: 1.0e8, nu: 0.3}
-    section: {r: 0.05}
-    boundary:
-      - {all: true, fix: all}
-  - name: upper
-    element: reissner_beam
-    mesh: {generator: explicit, nodes: [[0, -0.5, 0.075], [0, 0.5, 0.075]], cells: [[0, 1]]}
-    material: {E: 1.0e8, nu: 0.3}
-    section: {r: 0.05}
-    boundary:
-      - {all: true, fix: [ux, uy, rx, ry, rz]}
-    loads:
-      - {all: true, force: [0, 0, -)" + tendril::format_double(0.5 * load) + R"(], scale: {type: linear, value0: )" +
-                           tendril::format_double(start) + ", slope: " + tendril::format_double(1 - start) + R"(}}
-interactions:
-  - {type: hertz_coulomb, material: {E: [1.0e7], nu: [0.3]}, admissibility: {check: false}}
+  const std::string text = crossed("0.075", 0.5 * load,
+                                   "{type: linear, value0: " + tendril::format_double(start) +
+                                       ", slope: " + tendril::format_double(1 - start) + "}",
+                                   ", admissibility: {check: false}") +
+                           R"(
 integrator: {type: static, method: load, steps: 20, tolerance: 1e-12}
 )";
   tendril::Registry reg;
