@@ -5,8 +5,7 @@ strands, the bundle expands at U_b R_f / EI = n pi R_f / R_b = n^2 pi / l (its n
 circle of radius R_b = l R_f / n) while stretching the sheet, until it buckles at a critical
 radius R_c and folds again, tripling n (n = prod (2 m_k - 1), m_k = 2); the predominant energy
 alternates between the filament's bending U_b and the sheet's membrane U_m; over the cascade
-U_b ~ l^alpha, alpha = 0.80 +- 0.02 (R_c / R_f ~ l^((1 - alpha) / 2)). Ours (folds 1 and 3;
-the third fold starts before l = 10 but does not settle by then):
+U_b ~ l^alpha, alpha = 0.80 +- 0.02 (R_c / R_f ~ l^((1 - alpha) / 2)). Ours:
 scenes/paper/ring_in_sheet.yaml, the plateaus of order_parameters' winding number and strands
 (folds), U_b l / (n^2 pi) over the middle half of each plateau (1 within 3 %), U_b / U_m on
 either side of each fold, and alpha through the bundles' buckling points (where U_b leaves
@@ -53,10 +52,11 @@ def predominance_changes(rows, min_span=0.05):
 def folded_cascade(runner, size, out):
     quick = size == "quick"
     settings = ({"level": 3, "resolution": 128, "l_end": 4} if quick
-                else {"level": 3, "resolution": 256, "l_end": 10})
+                else {"level": 3, "resolution": 256, "l_end": 13})
     settings.update({"integrator.newton": "reuse", "sigma": 20, "gamma": 400, "epsilon": 1e4, "mu": 0})
-    # The n = 9 fold starts at l ~ 6.8 (the bundle of three buckles) but has not settled by l = 10.
-    folds_wanted = 2
+    # The bundle of three buckles at l ~ 6.8 and has folded into nine by l = 11.44; a plateau
+    # counts from a tenth of its l on, so the n = 9 fold is seen from l ~ 12.6.
+    folds_wanted = 2 if quick else 3
     r = 0.0005
     run_dir, wall = runner.run("folded_cascade", SCENE, settings)
     op = read_csv(os.path.join(run_dir, "order_parameters.csv"))
@@ -92,8 +92,8 @@ def folded_cascade(runner, size, out):
     for l, who in predominance_changes(op):
         rows.append(["%s takes over" % who, "U_b and U_m alternate", "l = %.3f" % l, "", "", "", "", ""])
     # alpha through the buckling points: the single ring's (where its U_b leaves the circle's
-    # pi / l by 5 %, as the bundles' criterion) and each bundle's. Two points only below l = 10,
-    # and the criterion moves them (repro/README.md gives the spread); the paper fits four folds.
+    # pi / l by 5 %, as the bundles' criterion) and each bundle's. Two points below l = 13, and
+    # the criterion moves them (repro/README.md gives the spread); the paper fits four folds.
     if buckling and plateaus:
         l_ring = buckling_onset(plateaus[0][3])
         if math.isfinite(l_ring):
