@@ -59,7 +59,7 @@ void register_conformance_samples(Registry& r) {
   r.add_sample("hertz_coulomb", {"crossed_beams_deep", crossed_beams("0.04", ", admissibility: {check: false}"), 5e-3});
   r.add_sample("hertz_coulomb", {"beam_deep_in_sheet", beam_on_sheet("0.02", "0.07", ", admissibility: {check: false}"), 5e-3});
   // Two flat sheets a little closer than their thickness: sheet–sheet between bodies.
-  r.add_sample("hertz_coulomb", {"stacked_sheets", R"(
+  const std::string stacked = R"(
 bodies:
   - name: lower
     element: loop_shell
@@ -74,8 +74,8 @@ bodies:
     thickness: 0.02
     edges: none
 interactions:
-  - {type: hertz_coulomb, material: {E: [1.0e6]}}
-)", 2e-3});
+)";
+  r.add_sample("hertz_coulomb", {"stacked_sheets", stacked + "  - {type: hertz_coulomb, material: {E: [1.0e6]}}\n", 2e-3});
   // A fold's crest on a sheet: a cylinder patch (R = 0.5, 10 degrees per row) whose crest row,
   // a line of vertices and edges, presses 3 mm into a flat sheet above it. There the closest
   // features of the two triangles' meshes (a crest vertex over a face, a crest edge across an
@@ -103,23 +103,9 @@ interactions:
                                  crest + "  - {type: hertz_coulomb, material: {E: [1.0e6]}, friction: {mu_s: 0.5}}\n", 1e-3,
                                  false});
   // The stacked sheets with stick friction.
-  r.add_sample("hertz_coulomb", {"stacked_sheets_friction", R"(
-bodies:
-  - name: lower
-    element: loop_shell
-    mesh: {generator: rectangle, size: [1.0, 1.0], elements: [3, 3], ghost_layers: 1, origin: [-0.5, -0.5, 0]}
-    material: {E: 1.0e6, nu: 0.3}
-    thickness: 0.02
-    edges: none
-  - name: upper
-    element: loop_shell
-    mesh: {generator: rectangle, size: [0.8, 0.7], elements: [3, 3], ghost_layers: 1, origin: [-0.3, -0.4, 0.017]}
-    material: {E: 1.0e6, nu: 0.3}
-    thickness: 0.02
-    edges: none
-interactions:
-  - {type: hertz_coulomb, material: {E: [1.0e6]}, friction: {mu_s: 0.5}}
-)", 2e-3, false});
+  r.add_sample("hertz_coulomb", {"stacked_sheets_friction",
+                                 stacked + "  - {type: hertz_coulomb, material: {E: [1.0e6]}, friction: {mu_s: 0.5}}\n", 2e-3,
+                                 false});
   // The crossed beams with stick friction (its anchors are fixed in space: no rigid-motion check).
   r.add_sample("hertz_coulomb", {"crossed_beams_friction", crossed_beams("0.09", ", friction: {mu_s: 0.5}"), 5e-3, false});
   // Two beams side by side, 6.3 degrees apart: inside the blend of the point and line laws
