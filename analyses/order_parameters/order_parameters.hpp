@@ -101,6 +101,7 @@ struct PhaseInput {
   double D = 1, chirality = 0, torsion = 0, winding = 1;
   double contact_fraction = -1;  // < 0: not known
   int contacts = -1;             // self-contacts of the filament; 0: before first contact; < 0: not known
+  int strands = -1;              // strands through a half-plane (strand_crossings); < 0: not known
 };
 struct Phase {
   std::string name;    // spiral, classical, folded, warped, mixed

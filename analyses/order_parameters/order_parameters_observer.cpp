@@ -212,7 +212,7 @@ void OrderParametersObserver::observe(const Run& run, const StepInfo& info) {
   if (want_torsion_) v["torsional_order"] = in.torsion = order::torsional_order(x, q, Q, closed_);
   if (want_winding_) {
     v["winding_number"] = in.winding = order::winding_number(x);
-    v["strands"] = order::strand_crossings(x);
+    v["strands"] = in.strands = order::strand_crossings(x);
   }
   if (want_loops_ || want_phase_) {
     const auto sc = order::self_contact(x, 2 * radius_ * (1 + contact_gap_), 2 * std::numbers::pi * radius_);

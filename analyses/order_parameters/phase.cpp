@@ -29,6 +29,16 @@ Phase classify(const PhaseInput& in, const PhaseThresholds& t) {
         << " <= " << t.torsion;
     return {"folded", why.str()};
   }
+  // A chiral bundle: its n strands twist about each other like a rope (a three-strand bundle in
+  // a sheet of gamma = 400 does). Still a fold of the ring, so folded -- but only when the
+  // winding is a whole number >= 2 matching the strands counted through a half-plane: between
+  // folds (and on a spiral) the winding takes fractional values of either size.
+  const double whole = std::round(n);
+  if (bundle && chiral && whole >= 2 && std::abs(n - whole) < 0.05 && in.strands == static_cast<int>(whole)) {
+    why << "a chiral bundle: winding " << n << " and " << in.strands << " strands, chirality " << in.chirality << " > "
+        << t.chirality << ", torsion " << in.torsion << " <= " << t.torsion;
+    return {"folded", why.str()};
+  }
   if (ordered && chiral) {
     why << "D " << in.D << " < " << t.disorder << ", chirality " << in.chirality << " > " << t.chirality;
     return {"spiral", why.str()};

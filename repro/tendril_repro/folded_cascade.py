@@ -7,8 +7,9 @@ radius R_c and folds again, tripling n (n = prod (2 m_k - 1), m_k = 2); the pred
 alternates between the filament's bending U_b and the sheet's membrane U_m; over the cascade
 U_b ~ l^alpha, alpha = 0.80 +- 0.02 (R_c / R_f ~ l^((1 - alpha) / 2)). Ours:
 scenes/paper/ring_in_sheet.yaml, the plateaus of order_parameters' winding number and strands
-(folds), U_b l / (n^2 pi) over the middle half of each plateau (1 within 3 %), U_b / U_m on
-either side of each fold, and alpha through the bundles' buckling points (where U_b leaves
+(folds), U_b l / (n^2 pi) over the middle half of each plateau (1 within 3 %), for each refold
+that the membrane took over while the bundle before it expanded and the bending after that
+bundle buckled, and alpha through the bundles' buckling points (where U_b leaves
 n^2 pi / l by 5 %: U_b = pi l (R_f / R_c)^2) when the run has two of them.
 """
 import math
@@ -18,17 +19,6 @@ from .common import crossing, number, print_table, read_csv
 from .folds import buckling_onset, bundle_bending, bundle_buckling, winding_plateaus
 
 SCENE = "paper/ring_in_sheet.yaml"
-
-
-def energies_around(rows, l, window=0.05):
-    """U_b / U_m averaged over the observations within window * l before l (and after)."""
-    def ratio(sel):
-        b = [number(r["bending"]) for r in sel]
-        m = [number(r["membrane"]) for r in sel]
-        return sum(b) / sum(m) if sel and sum(m) > 0 else math.nan
-    before = [r for r in rows if l * (1 - window) <= number(r["l"]) < l]
-    after = [r for r in rows if l < number(r["l"]) <= l * (1 + window)]
-    return ratio(before), ratio(after)
 
 
 def predominance_changes(rows, min_span=0.05):
@@ -49,10 +39,20 @@ def predominance_changes(rows, min_span=0.05):
     return changes
 
 
+def refold_alternation(changes, l_fold_prev, l_buckle_prev, l_fold):
+    """How a refold alternates the predominant energy: the previous bundle stretches the sheet
+    until the membrane predominates, and after it buckles the bending takes over again, before
+    the next fold. Returns (l where the membrane took over, l where the bending did), each nan
+    when missing."""
+    membrane = [l for l, who in changes if who == "membrane" and l_fold_prev < l < l_buckle_prev]
+    bending = [l for l, who in changes if who == "bending" and l_buckle_prev < l <= l_fold]
+    return (membrane[-1] if membrane else math.nan), (bending[0] if bending else math.nan)
+
+
 def folded_cascade(runner, size, out):
     quick = size == "quick"
     settings = ({"level": 3, "resolution": 128, "l_end": 4} if quick
-                else {"level": 3, "resolution": 256, "l_end": 13})
+                else {"level": 3, "resolution": 256, "l_end": 14})
     settings.update({"integrator.newton": "reuse", "sigma": 20, "gamma": 400, "epsilon": 1e4, "mu": 0})
     # The bundle of three buckles at l ~ 6.8 and has folded into nine by l = 11.44; a plateau
     # counts from a tenth of its l on, so the n = 9 fold is seen from l ~ 12.6.
@@ -63,6 +63,7 @@ def folded_cascade(runner, size, out):
     reached = bool(op) and math.exp(number(op[-1]["time"])) >= 0.999 * settings["l_end"]
     ok = reached
     plateaus = winding_plateaus(op)
+    changes = predominance_changes(op)
     rows = [["first self-contact", "", "l = %.4f" % crossing(op, "l", "far_distance", 2 * r), "", "", "", "", ""]]
     buckling = []
     for k in range(folds_wanted):
@@ -73,23 +74,27 @@ def folded_cascade(runner, size, out):
             continue
         n, l0, l1, on = plateaus[k]
         ratio = bundle_bending(on, n) if n >= 3 else math.nan
-        b_before, b_after = energies_around(op, l0) if k > 0 else (math.nan, math.nan)
-        # A bundle refolds when the membrane has taken over; the bending takes over again at the
-        # fold (U_b / U_m rises through 1). The first fold comes out of the spiral, whose
-        # bending already predominates.
-        alternates = k < 2 or (b_before < 1 < b_after)
+        # A refold (k >= 2) follows the alternation: the membrane took over while the previous
+        # bundle expanded, the bending after it buckled. The first fold comes out of the ring.
+        alternation = ""
+        alternates = True
+        if k >= 2 and len(buckling) >= 1:
+            l_m, l_c = refold_alternation(changes, plateaus[k - 1][1], buckling[-1][0], l0)
+            alternates = math.isfinite(l_m) and math.isfinite(l_c)
+            alternation = "U_m at %.3f, U_b at %.3f" % (l_m, l_c)
+        elif k >= 2:
+            alternates = False
         good = n == paper and (n < 3 or abs(ratio - 1) < 0.03) and alternates
         ok &= good
         rows.append(["fold %d" % k, "n = %d" % paper, "n = %d" % n, "%.3f" % l0, "%.3f" % l1,
-                     "%.4f" % ratio if n >= 3 else "", "%.2f -> %.2f" % (b_before, b_after) if k > 0 else "",
-                     "yes" if good else "NO"])
+                     "%.4f" % ratio if n >= 3 else "", alternation, "yes" if good else "NO"])
         l_b = bundle_buckling(on, n) if n >= 3 else math.nan
         if math.isfinite(l_b):
             ub = next(number(x["bending"]) for x in on if number(x["l"]) >= l_b)
             buckling.append((l_b, ub))
             rows.append(["bundle of %d buckles" % n, "", "l = %.3f" % l_b, "", "", "U_b R_f/EI = %.3f" % ub,
                          "R_c/R_f = %.3f" % math.sqrt(math.pi * l_b / ub), ""])
-    for l, who in predominance_changes(op):
+    for l, who in changes:
         rows.append(["%s takes over" % who, "U_b and U_m alternate", "l = %.3f" % l, "", "", "", "", ""])
     # alpha through the buckling points: the single ring's (where its U_b leaves the circle's
     # pi / l by 5 %, as the bundles' criterion) and each bundle's. Two points below l = 13, and
@@ -116,7 +121,7 @@ def folded_cascade(runner, size, out):
     print_table("Fig. 3b: the folded cascade in a sheet, sigma = 20, gamma = 400, epsilon = 1e4, mu = 0; level %d sheet, "
                 "%d elements, to l = %g (run %.0f s%s)" % (settings["level"], settings["resolution"], settings["l_end"], wall,
                                                            "" if reached else ", DID NOT REACH l_end"),
-                ["what", "paper", "tendril", "from l", "to l", "U_b l/(n^2 pi)", "U_b/U_m before -> after", "within"], rows,
+                ["what", "paper", "tendril", "from l", "to l", "U_b l/(n^2 pi)", "predominant energy before the fold", "within"], rows,
                 os.path.join(out, "folded_cascade.csv"))
     return ok
 

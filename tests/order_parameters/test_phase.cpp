@@ -61,3 +61,38 @@ TEST(Phase, ShapesOfThePhases) {
   const auto ring = classify_shape(shapes::saddle(600, 0.9), 0.05);
   EXPECT_EQ(ring.name, "ring") << ring.reason;
 }
+
+TEST(Phase, AChiralBundleIsFoldedWhenItsWindingIsWholeAndMatchesItsStrands) {
+  // Three strands twisting about each other like a rope (a bundle in a sheet of gamma = 400):
+  // chiral, winding 3 and three strands through a half-plane.
+  order::PhaseInput in;
+  in.contacts = 6, in.D = 1.0, in.chirality = 0.4, in.torsion = 0.5, in.winding = -3.0, in.strands = 3;
+  const auto rope = order::classify(in);
+  EXPECT_EQ(rope.name, "folded");
+  EXPECT_NE(rope.reason.find("chiral bundle"), std::string::npos) << rope.reason;
+  // Between folds the winding takes fractional values (2.12 with 0 strands, 3.53 with 2, seen in
+  // a sheet run): a chiral, ordered ring there is still a spiral, not a bundle.
+  in.D = 0.05, in.winding = 2.1203, in.strands = 0;
+  EXPECT_EQ(order::classify(in).name, "spiral");
+  in.winding = 3.5339, in.strands = 2;
+  EXPECT_EQ(order::classify(in).name, "spiral");
+  // A whole winding whose strands differ (or are not known) is not taken for a chiral bundle.
+  in.D = 1.0, in.winding = 3.0, in.strands = 2;
+  EXPECT_EQ(order::classify(in).name, "mixed");
+  in.strands = -1;
+  EXPECT_EQ(order::classify(in).name, "mixed");
+}
+
+TEST(Phase, AThreeStrandRopeShapeIsFolded) {
+  // The (3, 1) torus curve with a round cross-section: chiral, n = 3.
+  const auto c = shapes::wound_ring(1200, 3, 0.02, 1.0);  // strands 0.035 apart, touching at r = 0.02
+  order::PhaseInput in;
+  in.D = order::turning_disorder(c).D;
+  in.chirality = order::chirality(c, true, 0.02, 4).value;
+  in.winding = order::winding_number(c);
+  in.strands = order::strand_crossings(c);
+  in.contacts = order::self_contact(c, 2.1 * 0.02, 2 * shapes::kPi * 0.02).contacts;
+  ASSERT_GT(in.chirality, order::PhaseThresholds{}.chirality);
+  const auto p = order::classify(in);
+  EXPECT_EQ(p.name, "folded") << p.reason;
+}

@@ -92,6 +92,15 @@ def main():
           "the alternation: %s against %s" % (changes, want))
     # The synthetic bundle's alpha is 1, outside the paper's 0.80 +- 0.02: the case says so.
     check(row_alpha["within"] == "NO", "alpha far from the paper's is not reproduced")
+    # A refold's alternation: the membrane took over between the previous fold (3) and that
+    # bundle's buckling (6), the bending between the buckling and the refold (11).
+    l_m, l_b = fc.refold_alternation([(2.0, "membrane"), (2.5, "bending"), (5.0, "membrane"), (7.0, "bending"),
+                                      (12.0, "membrane")], 3.0, 6.0, 11.0)
+    check((l_m, l_b) == (5.0, 7.0), "refold alternation: %s" % ((l_m, l_b),))
+    l_m, l_b = fc.refold_alternation([(2.0, "membrane"), (7.0, "bending")], 3.0, 6.0, 11.0)
+    check(math.isnan(l_m) and l_b == 7.0, "no membrane predominance during the bundle: %s" % ((l_m, l_b),))
+    l_m, l_b = fc.refold_alternation([(5.0, "membrane"), (11.5, "bending")], 3.0, 6.0, 11.0)
+    check(l_m == 5.0 and math.isnan(l_b), "the bending took over only after the refold: %s" % ((l_m, l_b),))
     print("%d failure(s)" % len(failures))
     return 1 if failures else 0
 
