@@ -69,6 +69,11 @@ def main(argv):
     except RuntimeError as e:
         print("tendril repro: " + str(e), file=sys.stderr)
         return 1
+    except KeyboardInterrupt:
+        # The runs stop after their current step and keep their checkpoints; a sweep's rerun
+        # continues them (with --out).
+        print("tendril repro: %s interrupted" % args.case, file=sys.stderr)
+        return 130
     finally:
         if not args.out:
             shutil.rmtree(out, ignore_errors=True)

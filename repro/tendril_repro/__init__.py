@@ -3,6 +3,7 @@ each case's name to its function (runner, size, out) -> reproduced (bool)."""
 from .converse import converse
 from .first_contact import first_contact
 from .folded_cascade import folded_cascade
+from .phase_diagram import phase_diagram
 from .polar_field import injection_vs_uniform, polar_field
 from .rigid_sphere import bending_energy, disorder_friction
 
@@ -14,4 +15,5 @@ CASES = {
     "disorder_friction": disorder_friction,
     "converse": converse,
     "folded_cascade": folded_cascade,
+    "phase_diagram": phase_diagram,
 }

@@ -1,9 +1,11 @@
 """What every case uses: running scenes through the CLI, reading their CSV, printing and
 writing the comparison table."""
 import csv
+import json
 import math
 import os
 import shutil
+import signal
 import subprocess
 import time
 
@@ -22,6 +24,21 @@ def number(text):
         return float(text)
     except (TypeError, ValueError):
         return math.nan
+
+
+def run_to_end(cmd, capture=False):
+    """subprocess.run, except that on SIGINT (KeyboardInterrupt) the child gets SIGINT too and is
+    waited for -- subprocess.run would SIGKILL it, leaving a sweep's runs orphaned and a run
+    without the checkpoint it writes when stopped -- before the interrupt goes on."""
+    p = subprocess.Popen(cmd, stdout=subprocess.PIPE if capture else None, stderr=subprocess.PIPE if capture else None,
+                         text=True)
+    try:
+        out, err = p.communicate()
+    except KeyboardInterrupt:
+        p.send_signal(signal.SIGINT)
+        p.wait()
+        raise
+    return subprocess.CompletedProcess(cmd, p.returncode, out, err)
 
 
 class Runner:
@@ -43,12 +60,32 @@ class Runner:
         for k, v in settings.items():
             cmd += ["--set", "%s=%s" % (k, v)]
         start = time.monotonic()
-        p = subprocess.run(cmd, capture_output=True, text=True)
+        p = run_to_end(cmd, capture=True)
         wall = time.monotonic() - start
         if p.returncode != 0:
             tail = "\n".join((p.stderr or p.stdout).strip().splitlines()[-5:])
             raise RuntimeError("%s failed (exit %d):\n%s\ncommand: %s" % (name, p.returncode, tail, " ".join(cmd)))
         return out, wall
+
+    def sweep(self, name, spec):
+        """Runs a sweep (spec: a sweep file's keys, its scene relative to scenes/) in its own folder
+        under `root` with `tendril sweep`, whose progress lines pass through; rerunning continues
+        it (finished runs are kept). Returns (results.csv rows, wall s)."""
+        out = os.path.join(self.root, name)
+        os.makedirs(out, exist_ok=True)
+        spec = dict(spec, scene=os.path.join(self.scenes, spec["scene"]), output=out)
+        path = os.path.join(out, "sweep.yaml")
+        tmp = path + ".tmp%d" % os.getpid()
+        with open(tmp, "w") as f:
+            json.dump(spec, f, indent=1)  # JSON is YAML
+            f.write("\n")
+        os.replace(tmp, path)
+        start = time.monotonic()
+        p = run_to_end([self.tendril, "sweep", path])
+        wall = time.monotonic() - start
+        if p.returncode not in (0, 1):  # 1: some run failed, recorded in the table
+            raise RuntimeError("%s: tendril sweep %s exited with %d" % (name, path, p.returncode))
+        return read_csv(os.path.join(out, "results.csv")), wall
 
     def reference(self, *args):
         p = subprocess.run([self.tendril, "reference"] + list(args), capture_output=True, text=True)

@@ -8,6 +8,10 @@ if(DEBIAN_PYTHON3)
   # hour at full size and a quarter of one at the quick size: repro/README.md).
   add_test(NAME Repro.FoldedCascadeAnalysis
     COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_folded_cascade_analysis.py ${PROJECT_SOURCE_DIR}/repro)
+  # The phase diagram's analysis on synthetic sweep tables with a known boundary (its sweep takes
+  # hours: repro/README.md).
+  add_test(NAME Repro.PhaseDiagramAnalysis
+    COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_phase_diagram_analysis.py ${PROJECT_SOURCE_DIR}/repro)
   # The slower cases (Newmark runs past first self-contact): one test per case, so they run in
   # parallel.
   foreach(case polar_field injection_vs_uniform bending_energy disorder_friction converse)
