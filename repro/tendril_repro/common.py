@@ -1,6 +1,8 @@
 """What every case uses: running scenes through the CLI, reading their CSV, printing and
 writing the comparison table."""
 import csv
+import glob
+import hashlib
 import json
 import math
 import os
@@ -17,6 +19,22 @@ class InputError(Exception):
 def read_csv(path):
     with open(path, newline="") as f:
         return list(csv.DictReader(f))
+
+
+def read_json(path):
+    try:
+        with open(path) as f:
+            return json.load(f)
+    except (OSError, ValueError):
+        return None
+
+
+def write_json(path, value):
+    tmp = path + ".tmp%d" % os.getpid()
+    with open(tmp, "w") as f:
+        json.dump(value, f, indent=1)
+        f.write("\n")
+    os.replace(tmp, path)
 
 
 def number(text):
@@ -53,19 +71,50 @@ class Runner:
         self.scenes = scenes
 
     def run(self, name, scene, settings):
-        """Runs scene (relative to scenes/) with --set settings; returns (output folder, wall s)."""
+        """Runs scene (relative to scenes/) with --set settings in root/name; returns (output
+        folder, wall s). A rerun continues what the folder holds from the same command: a
+        finished run is kept, a stopped or killed one resumes from its checkpoint (the
+        uninterrupted run's result to the bit: docs/dynamics.md); anything else starts afresh."""
         out = os.path.join(self.root, name)
-        shutil.rmtree(out, ignore_errors=True)
         cmd = [self.tendril, "run", os.path.join(self.scenes, scene), "--out", out, "--quiet"]
         for k, v in settings.items():
             cmd += ["--set", "%s=%s" % (k, v)]
+        stamp_path = os.path.join(out, "repro_run.json")
+        stamp = read_json(stamp_path)
+        same = bool(stamp) and stamp.get("command") == cmd and stamp.get("made_by") == self.made_by(scene)
+        summary = read_json(os.path.join(out, "summary.json")) or {}
+        status = summary.get("status")
+        checkpoint = os.path.join(out, "checkpoint.txt")
+        resume = []
+        if same and status == "finished":
+            return out, stamp.get("wall", math.nan)
+        if same and status in ("stopped", "running") and os.path.isfile(checkpoint):
+            resume = ["--set", "integrator.resume_from=" + checkpoint]
+            stamp.setdefault("resumed", []).append({"status": status, "steps": summary.get("steps")})
+        else:
+            shutil.rmtree(out, ignore_errors=True)
+            os.makedirs(out)
+            stamp = {"command": cmd, "made_by": self.made_by(scene), "wall": 0.0}
+        write_json(stamp_path, stamp)
         start = time.monotonic()
-        p = run_to_end(cmd, capture=True)
-        wall = time.monotonic() - start
+        try:
+            p = run_to_end(cmd + resume, capture=True)
+        finally:
+            stamp["wall"] += time.monotonic() - start
+            write_json(stamp_path, stamp)
         if p.returncode != 0:
             tail = "\n".join((p.stderr or p.stdout).strip().splitlines()[-5:])
-            raise RuntimeError("%s failed (exit %d):\n%s\ncommand: %s" % (name, p.returncode, tail, " ".join(cmd)))
-        return out, wall
+            raise RuntimeError("%s failed (exit %d):\n%s\ncommand: %s" % (name, p.returncode, tail, " ".join(cmd + resume)))
+        return out, stamp["wall"]
+
+    def made_by(self, scene):
+        """What a kept run must have been made with: the scene's text and the program and plugins
+        (their sizes and times), so that a rebuilt tendril or an edited scene starts afresh."""
+        with open(os.path.join(self.scenes, scene), "rb") as f:
+            text = hashlib.sha256(f.read()).hexdigest()
+        plugins = os.path.join(os.path.dirname(self.tendril), "..", "lib", "tendril", "plugins")
+        files = [self.tendril] + sorted(glob.glob(os.path.join(plugins, "*.so")))
+        return {"scene": text, "build": [[os.path.basename(p), os.path.getsize(p), os.path.getmtime(p)] for p in files]}
 
     def sweep(self, name, spec):
         """Runs a sweep (spec: a sweep file's keys, its scene relative to scenes/) in its own folder
@@ -75,11 +124,7 @@ class Runner:
         os.makedirs(out, exist_ok=True)
         spec = dict(spec, scene=os.path.join(self.scenes, spec["scene"]), output=out)
         path = os.path.join(out, "sweep.yaml")
-        tmp = path + ".tmp%d" % os.getpid()
-        with open(tmp, "w") as f:
-            json.dump(spec, f, indent=1)  # JSON is YAML
-            f.write("\n")
-        os.replace(tmp, path)
+        write_json(path, spec)  # JSON is YAML
         start = time.monotonic()
         p = run_to_end([self.tendril, "sweep", path])
         wall = time.monotonic() - start

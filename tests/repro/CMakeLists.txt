@@ -12,6 +12,11 @@ if(DEBIAN_PYTHON3)
   # hours: repro/README.md).
   add_test(NAME Repro.PhaseDiagramAnalysis
     COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_phase_diagram_analysis.py ${PROJECT_SOURCE_DIR}/repro)
+  # A case's run stopped by SIGINT continues on the rerun (a real Newmark run, ~30 s).
+  add_test(NAME Repro.RunsContinueWhereTheyStopped
+    COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_runner_resume.py ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
+            ${PROJECT_SOURCE_DIR}/repro ${PROJECT_SOURCE_DIR}/scenes)
+  set_tests_properties(Repro.RunsContinueWhereTheyStopped PROPERTIES TIMEOUT 600)
   # The slower cases (Newmark runs past first self-contact): one test per case, so they run in
   # parallel.
   foreach(case polar_field injection_vs_uniform bending_energy disorder_friction converse)

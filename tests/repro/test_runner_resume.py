@@ -1,0 +1,101 @@
+#!/usr/bin/python3
+"""`tendril repro`'s runs continue where they stopped (repro/tendril_repro/common.py, Runner.run):
+a case's run interrupted by SIGINT stops after its step with a checkpoint; rerun with the same
+--out it resumes into its folder and ends with the uninterrupted run's energy.csv to the bit; a
+finished run is kept; an edited scene starts afresh. Through the CLI: the run is a real
+`tendril run` of a Newmark scene (a ring growing in a rigid sphere with contact, a few seconds).
+Usage: test_runner_resume.py BINDIR REPRO_SOURCE_DIR SCENES_DIR"""
+import importlib
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+BINDIR, REPRO, SCENES = sys.argv[1:4]
+sys.path.insert(0, REPRO)
+common = importlib.import_module("tendril_repro.common")
+failures = []
+# Full Newton resumes to the bit (a kept factorization, newton: reuse or krylov, is not in a
+# checkpoint: such a run resumes within the Newton tolerance, docs/dynamics.md).
+SETTINGS = {"resolution": 128, "l_end": 2.5, "integrator.newton": "full"}
+SCENE = "ring.yaml"
+
+
+def check(cond, msg):
+    if not cond:
+        failures.append(msg)
+        print("FAIL: " + msg)
+
+
+def read(path):
+    with open(path) as f:
+        return f.read()
+
+
+def interrupted_run(root, scenes):
+    """Runs the case's run in a child Python and sends it SIGINT once tendril has started."""
+    child = subprocess.Popen([sys.executable, "-c", (
+        "import sys; sys.path.insert(0, %r)\n"
+        "from tendril_repro.common import Runner\n"
+        "Runner(%r, %r, %r).run('cut', %r, %r)\n") % (REPRO, root, BINDIR, scenes, SCENE, SETTINGS)],
+        stderr=subprocess.PIPE, text=True)
+    summary = os.path.join(root, "cut", "summary.json")
+    deadline = time.monotonic() + 120
+    while not os.path.exists(summary) and time.monotonic() < deadline and child.poll() is None:
+        time.sleep(0.05)
+    time.sleep(0.5)
+    child.send_signal(signal.SIGINT)
+    _, err = child.communicate(timeout=300)
+    return child.returncode, err
+
+
+def main():
+    tmp = tempfile.mkdtemp(prefix="tendril_runner_resume_")
+    try:
+        scenes = os.path.join(tmp, "scenes")
+        os.makedirs(scenes)
+        shutil.copy(os.path.join(SCENES, "paper", "ring_in_rigid_sphere_contact.yaml"), os.path.join(scenes, SCENE))
+        root = os.path.join(tmp, "out")
+        runner = common.Runner(root, BINDIR, scenes)
+        ref, _ = runner.run("ref", SCENE, SETTINGS)
+
+        code, err = interrupted_run(root, scenes)
+        cut = os.path.join(root, "cut")
+        status = (common.read_json(os.path.join(cut, "summary.json")) or {}).get("status")
+        check(code != 0 and "KeyboardInterrupt" in err, "the interrupted case stops with the interrupt (exit %s)" % code)
+        check(status == "stopped", "the run stopped cleanly on the forwarded SIGINT: status %s" % status)
+        check(os.path.isfile(os.path.join(cut, "checkpoint.txt")), "the stopped run wrote its checkpoint")
+        stopped_at = (common.read_json(os.path.join(cut, "summary.json")) or {}).get("steps", 0)
+        ref_steps = common.read_json(os.path.join(ref, "summary.json"))["steps"]
+        check(0 < stopped_at < ref_steps, "stopped part way: step %s of %s" % (stopped_at, ref_steps))
+
+        out, wall = runner.run("cut", SCENE, SETTINGS)
+        resumed = (common.read_json(os.path.join(out, "repro_run.json")) or {}).get("resumed")
+        check(resumed == [{"status": "stopped", "steps": stopped_at}], "the rerun resumed at step %s: %s" % (stopped_at, resumed))
+        check(common.read_json(os.path.join(out, "summary.json"))["status"] == "finished", "the rerun finished the run")
+        check(read(os.path.join(out, "energy.csv")) == read(os.path.join(ref, "energy.csv")),
+              "resumed into its folder, the run's energy.csv is the uninterrupted run's to the bit")
+        check(wall > 0, "the wall time counts both legs")
+
+        before = os.path.getmtime(os.path.join(out, "summary.json"))
+        again, _ = runner.run("cut", SCENE, SETTINGS)
+        check(os.path.getmtime(os.path.join(again, "summary.json")) == before, "a finished run is kept, not rerun")
+
+        with open(os.path.join(scenes, SCENE), "a") as f:
+            f.write("# edited\n")
+        runner.run("cut", SCENE, SETTINGS)
+        check(os.path.getmtime(os.path.join(out, "summary.json")) != before, "an edited scene starts the run afresh")
+        runner.run("cut", SCENE, dict(SETTINGS, l_end=2.0))
+        check(abs(common.read_json(os.path.join(out, "summary.json"))["time"] - 0.6931) < 1e-3,
+              "other settings start afresh (t_end = ln 2)")
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+    print("%d failure(s)" % len(failures))
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
