@@ -1,6 +1,7 @@
 """The cases of `tendril repro` (repro/README.md), one module per result of the paper; CASES maps
 each case's name to its function (runner, size, out) -> reproduced (bool)."""
 from .converse import converse
+from .converse_sheet import converse_sheet
 from .first_contact import first_contact
 from .folded_cascade import folded_cascade
 from .phase_diagram import phase_diagram
@@ -14,6 +15,7 @@ CASES = {
     "bending_energy": bending_energy,
     "disorder_friction": disorder_friction,
     "converse": converse,
+    "converse_sheet": converse_sheet,
     "folded_cascade": folded_cascade,
     "phase_diagram": phase_diagram,
 }
