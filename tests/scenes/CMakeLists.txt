@@ -21,9 +21,12 @@ foreach(plugin tendril_hertz_coulomb tendril_newmark tendril_dynamics tendril_po
   endif()
 endforeach()
 
-# `tendril check` accepts each of them (exit status 0).
-foreach(scene ring_in_sheet shrinking_sheet paper/ring_in_sheet paper/ring_in_polar_field
-              paper/ring_injection_in_polar_field paper/ring_in_rigid_sphere_contact)
+# `tendril check` accepts every scene that ships (exit status 0): a new scene is checked without
+# being listed here.
+file(GLOB shipped_scenes RELATIVE ${PROJECT_SOURCE_DIR}/scenes CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/scenes/*.yaml ${PROJECT_SOURCE_DIR}/scenes/paper/*.yaml)
+foreach(file ${shipped_scenes})
+  string(REGEX REPLACE "\\.yaml$" "" scene ${file})
   string(REPLACE "/" "_" test_name "check_${scene}")
-  add_test(NAME scenes.${test_name} COMMAND tendril check ${PROJECT_SOURCE_DIR}/scenes/${scene}.yaml)
+  add_test(NAME scenes.${test_name} COMMAND tendril check ${PROJECT_SOURCE_DIR}/scenes/${file})
 endforeach()
