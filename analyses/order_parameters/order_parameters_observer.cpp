@@ -1,7 +1,10 @@
 #include "order_parameters_observer.hpp"
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <numbers>
 
@@ -173,6 +176,10 @@ void OrderParametersObserver::observe(const Run& run, const StepInfo& info) {
   ScopedTimer timer(run.output_timers(), "output");
   const System& system = run.system();
   const StateView view = system.model().view();
+  if (!started_) {
+    started_ = true;
+    if (info.step > 0) keep_rows_before(info.step);
+  }
   if (system.model().layout_version() != chain_layout_) {
     // A body growing by injection inserted nodes: walk its current cells again (l stays
     // relative to the initial length L0).
@@ -273,7 +280,7 @@ std::string OrderParametersObserver::render_json() const {
   j += "  \"thresholds\": {\"disorder\": " + json_value(thresholds_.disorder) + ", \"chirality\": " +
        json_value(thresholds_.chirality) + ", \"torsion\": " + json_value(thresholds_.torsion) +
        ", \"contact_fraction\": " + json_value(thresholds_.contact_fraction) + "},\n";
-  j += "  \"observations\": " + std::to_string(rows_.size());
+  j += "  \"observations\": " + std::to_string(kept_count_ + rows_.size());
   if (!rows_.empty()) {
     const Row& r = rows_.back();
     j += ",\n  \"last\": {\n    \"step\": " + std::to_string(r.step) + ",\n    \"time\": " + json_value(r.time);
@@ -285,11 +292,41 @@ std::string OrderParametersObserver::render_json() const {
   return j + "\n}\n";
 }
 
-void OrderParametersObserver::flush(bool final) {
+std::string OrderParametersObserver::header() const {
   std::string text = "step,time";
   for (const auto& c : columns_) text += "," + c;
   if (want_phase_) text += ",phase,phase_reason";
-  text += "\n";
+  return text;
+}
+
+void OrderParametersObserver::keep_rows_before(int step) {
+  std::ifstream in(csv_path_);
+  std::string line;
+  if (!in || !std::getline(in, line) || line != header()) return;  // another observer's file: start afresh
+  const auto chirality = std::find(columns_.begin(), columns_.end(), "chirality");
+  const std::size_t chirality_field = 2 + std::size_t(chirality - columns_.begin());
+  while (std::getline(in, line)) {
+    if (in.eof()) break;  // a last line without its newline is not a whole row
+    int s = 0;
+    const auto res = std::from_chars(line.data(), line.data() + line.size(), s);
+    if (res.ec != std::errc() || s >= step) break;
+    kept_rows_ += line + "\n";
+    ++kept_count_;
+    if (chirality != columns_.end()) {
+      // The numeric fields come first (the quoted phase_reason last), so commas count fields.
+      std::size_t pos = 0;
+      for (std::size_t f = 0; f < chirality_field && pos != std::string::npos; ++f) {
+        pos = line.find(',', pos);
+        if (pos != std::string::npos) ++pos;
+      }
+      if (pos != std::string::npos && pos < line.size() && line[pos] != ',') last_chirality_ = std::stod(line.substr(pos));
+    }
+  }
+  observations_ = kept_count_;
+}
+
+void OrderParametersObserver::flush(bool final) {
+  std::string text = header() + "\n" + kept_rows_;
   for (const Row& r : rows_) {
     text += std::to_string(r.step) + "," + format_double(r.time);
     for (double x : r.values) text += "," + (std::isnan(x) ? std::string() : format_double(x));

@@ -32,6 +32,10 @@ class OrderParametersObserver : public Observer {
   };
   void flush(bool final);
   std::string render_json() const;
+  std::string header() const;
+  // A run resumed at `step` into the folder of an earlier one keeps that run's rows before it
+  // (and continues its count of observations, so 1 - S is computed where it was).
+  void keep_rows_before(int step);
 
   std::string csv_path_, json_path_;
   FlushClock clock_;
@@ -54,6 +58,9 @@ class OrderParametersObserver : public Observer {
   order::PhaseThresholds thresholds_;
   std::vector<std::string> columns_;
   std::vector<Row> rows_;
+  bool started_ = false;
+  std::string kept_rows_;  // CSV lines of a resumed run's predecessor, before the resume step
+  int kept_count_ = 0;
   std::uint64_t chain_layout_ = 0;  // Model::layout_version() the chain was walked at
 };
 

@@ -11,7 +11,8 @@ foreach(t test_cli test_cli_robust test_cli_robust_runs)
     TENDRIL_EXE="$<TARGET_FILE:tendril>"
     TENDRIL_CORE_LIB="$<TARGET_FILE:tendril_core>"
     TENDRIL_PLUGIN_DIR="${TENDRIL_PLUGIN_OUTPUT_DIR}"
-    TENDRIL_TEST_PLUGIN_ROOT="${CMAKE_BINARY_DIR}/test_plugins")
+    TENDRIL_TEST_PLUGIN_ROOT="${CMAKE_BINARY_DIR}/test_plugins"
+    TENDRIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(${t} tendril)
 endforeach()
 # `tendril plugins` loads every plugin of the build tree, so all of them must be built.

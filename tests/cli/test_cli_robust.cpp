@@ -280,6 +280,29 @@ TEST_F(Robust, ResumingIntoTheSameFolderKeepsTheHistory) {
   EXPECT_TRUE(files.count("bar_000000.vtu") && files.count("bar_000010.vtu") && files.count("bar_000020.vtu")) << pvd;
 }
 
+// The order parameters of a ring resumed into its folder are the uninterrupted run's, row for
+// row: the rows before the resume step are kept, and 1 - S (computed on every 7th observation)
+// falls on the same observations. Full Newton, so the run resumes to the bit.
+TEST_F(Robust, ResumingIntoTheSameFolderKeepsTheOrderParameters) {
+  const std::string scene = TENDRIL_SOURCE_DIR "/scenes/paper/ring_in_rigid_sphere_contact.yaml";
+  const std::string settings = " --quiet --set resolution=32 --set l_end=1.2 --set integrator.newton=full"
+                               " --set observers.1.every=1 --set observers.1.chirality.every=7"
+                               " --set observers.1.compute.chirality=true --set observers.1.compute.phase=true";
+  const fs::path out = dir_ / "ring";
+  Result r = tendril("run '" + scene + "' --out '" + out.string() + "'" + settings + " --set integrator.max_steps=30");
+  ASSERT_EQ(r.status, 4) << r.output;
+  r = tendril("run '" + scene + "' --out '" + out.string() + "'" + settings + " --set integrator.resume_from='" +
+              (out / "checkpoint.txt").string() + "'");
+  ASSERT_EQ(r.status, 0) << r.output;
+  r = tendril("run '" + scene + "' --out '" + (dir_ / "whole").string() + "'" + settings);
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string resumed = read(out / "order_parameters.csv"), whole = read(dir_ / "whole" / "order_parameters.csv");
+  ASSERT_GT(steps_of(whole).size(), 30u);
+  EXPECT_EQ(steps_of(resumed), steps_of(whole));
+  EXPECT_EQ(resumed, whole);
+  EXPECT_EQ(read(out / "order_parameters.json"), read(dir_ / "whole" / "order_parameters.json"));
+}
+
 // --- leftovers of killed runs, write errors that say why ---
 TEST_F(Robust, StaleTemporariesGoAndWriteErrorsNameTheFileAndTheReason) {
   const fs::path out = dir_ / "out";
