@@ -30,15 +30,16 @@ COLOURS = {"spiral": "tab:blue", "classical": "tab:green", "folded": "tab:red", 
 
 
 def phases(results):
-    """{(epsilon, gamma): row} with row["phase"] the run's phase at its end ('failed: ...' when the
-    run did not finish)."""
+    """{(epsilon, gamma): row} with row["phase"] the run's phase at its end (its status and reason
+    when it did not finish: 'failed: ...', 'interrupted')."""
     out = {}
     for r in results:
         key = (number(r.get("epsilon")), number(r.get("gamma")))
         phase = r.get("order_parameters.last.phase", "")
-        if r.get("status") != "finished":
-            phase = "failed: %s" % (r.get("reason") or r.get("status"))
-        out[key] = dict(r, phase=phase)
+        finished = r.get("status") == "finished"
+        if not finished:  # failed, or interrupted (a rerun continues it)
+            phase = r.get("status", "?") + (": " + r["reason"] if r.get("reason") else "")
+        out[key] = dict(r, phase=phase, finished=finished)
     return out
 
 
@@ -102,8 +103,8 @@ def draw(grid, brackets, coeffs, path, title):
     fig, ax = plt.subplots(figsize=(7, 4.2))
     seen = set()
     for (e, g), v in sorted(grid.items()):
-        phase = v["phase"] if v["phase"] in COLOURS else "failed"
-        ax.scatter([e], [g], s=90, marker="x" if phase == "failed" else "o", color=COLOURS.get(phase, "tab:purple"),
+        phase = v["phase"] if v["phase"] in COLOURS else "not finished"
+        ax.scatter([e], [g], s=90, marker="x" if phase == "not finished" else "o", color=COLOURS.get(phase, "tab:purple"),
                    label=None if phase in seen else phase, zorder=3)
         seen.add(phase)
     for g, lo, hi in brackets:
@@ -141,7 +142,7 @@ def analyse(results, out, title, wall):
         elif (e, g) == (eps[-1], gam[-1]):
             paper = "folded (soft thin sheet)"
         good = not paper or v["phase"] == paper.split()[0]
-        ok &= good and not v["phase"].startswith("failed")
+        ok &= good and v["finished"]
         rows.append(["epsilon = %g, gamma = %g" % (e, g), paper, v["phase"],
                      "%.3f" % number(v.get("order_parameters.last.winding_number")),
                      v.get("order_parameters.last.strands", ""),
