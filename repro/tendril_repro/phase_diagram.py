@@ -38,7 +38,10 @@ def phases(results):
         phase = r.get("order_parameters.last.phase", "")
         finished = r.get("status") == "finished"
         if not finished:  # failed, or interrupted (a rerun continues it)
-            phase = r.get("status", "?") + (": " + r["reason"] if r.get("reason") else "")
+            reason = r.get("reason", "")
+            l = number(r.get("order_parameters.last.l"))
+            phase = (r.get("status", "?") + (" at l = %.2f" % l if math.isfinite(l) else "") +
+                     (": " + (reason if len(reason) <= 60 else reason[:57] + "...") if reason else ""))
         out[key] = dict(r, phase=phase, finished=finished)
     return out
 
@@ -141,8 +144,8 @@ def analyse(results, out, title, wall):
             paper = "spiral (stiff thick sheet)"
         elif (e, g) == (eps[-1], gam[-1]):
             paper = "folded (soft thin sheet)"
-        good = not paper or v["phase"] == paper.split()[0]
-        ok &= good and v["finished"]
+        good = (not paper or v["phase"] == paper.split()[0]) and v["finished"]
+        ok &= good
         rows.append(["epsilon = %g, gamma = %g" % (e, g), paper, v["phase"],
                      "%.3f" % number(v.get("order_parameters.last.winding_number")),
                      v.get("order_parameters.last.strands", ""),
