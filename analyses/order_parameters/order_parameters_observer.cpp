@@ -319,7 +319,11 @@ void OrderParametersObserver::keep_rows_before(int step) {
         pos = line.find(',', pos);
         if (pos != std::string::npos) ++pos;
       }
-      if (pos != std::string::npos && pos < line.size() && line[pos] != ',') last_chirality_ = std::stod(line.substr(pos));
+      // A field that does not read as a number (a hand-edited file) leaves the value as it is.
+      double value = 0;
+      if (pos != std::string::npos && pos < line.size() &&
+          std::from_chars(line.data() + pos, line.data() + line.size(), value).ec == std::errc())
+        last_chirality_ = value;
     }
   }
   observations_ = kept_count_;
