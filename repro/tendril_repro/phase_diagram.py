@@ -19,12 +19,16 @@ from .common import number, print_table
 
 SCENE = "paper/ring_in_sheet.yaml"
 SIZES = {
-    # 2 x 2 corners; 4 runs of about 10 minutes each on one core.
-    "quick": {"epsilon": [10, 10000], "gamma": [100, 10000]},
+    # 2 x 2 in the rows a level-3 sheet resolves (at gamma = 1e4 its bending length is below the
+    # triangles' edge and the thin sheet crumples: repro/README.md); 4 runs of 10-20 minutes.
+    "quick": {"epsilon": [10, 10000], "gamma": [100, 1000]},
     # 4 x 3; 12 runs.
     "full": {"epsilon": [10, 100, 1000, 10000], "gamma": [100, 1000, 10000]},
 }
-SETTINGS = {"sigma": 30, "mu": 0, "level": 3, "resolution": 64, "l_end": 4}
+# wall_time: a run that stalls (the gamma = 1e4 row did, at dt ~ 1e-8) stops after two hours
+# with its checkpoint and is reported as not finished instead of holding the sweep (the longest
+# finished run took 34 minutes at load 4-6).
+SETTINGS = {"sigma": 30, "mu": 0, "level": 3, "resolution": 64, "l_end": 4, "integrator.wall_time": 7200}
 COLOURS = {"spiral": "tab:blue", "classical": "tab:green", "folded": "tab:red", "warped": "tab:orange",
            "mixed": "black", "ring": "tab:gray"}
 
