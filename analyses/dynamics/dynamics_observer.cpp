@@ -16,7 +16,7 @@ void DynamicsObserver::observe(const Run& run, const StepInfo& info) {
   if (!started_) {
     // A resumed run (first step > 0) keeps the earlier run's rows: the file is the whole history.
     started_ = true;
-    if (info.step > 0) table_.resume_from(path_, info.step);
+    if (info.first_step > 0) table_.resume_from(path_, info.first_step);
   }
   table_.begin_row(std::to_string(info.step) + "," + format_double(info.time) + "," + format_double(info.dt) + "," +
                    std::to_string(info.newton_iterations));

@@ -27,7 +27,7 @@ void EnergyObserver::observe(const Run& run, const StepInfo& info) {
   ScopedTimer timer(run.output_timers(), "output");
   if (!started_) {
     started_ = true;
-    if (info.step > 0) keep_history(info.step);
+    if (info.first_step > 0) keep_history(info.first_step);
   }
   const System& system = run.system();
   Row row;

@@ -178,7 +178,7 @@ void OrderParametersObserver::observe(const Run& run, const StepInfo& info) {
   const StateView view = system.model().view();
   if (!started_) {
     started_ = true;
-    if (info.step > 0) keep_rows_before(info.step);
+    if (info.first_step > 0) keep_rows_before(info.first_step);
   }
   if (system.model().layout_version() != chain_layout_) {
     // A body growing by injection inserted nodes: walk its current cells again (l stays

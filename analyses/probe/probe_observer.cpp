@@ -70,8 +70,8 @@ void ProbeObserver::observe(const Run& run, const StepInfo& info) {
   if (header_.empty()) make_header(model);
   if (!started_) {
     started_ = true;
-    if (info.step > 0) {  // resumed: the rows before it are the earlier run's (same probes only)
-      const CsvRows old = read_rows_before(path_, info.step);
+    if (info.first_step > 0) {  // resumed: the rows before it are the earlier run's (same probes only)
+      const CsvRows old = read_rows_before(path_, info.first_step);
       std::string names;
       for (std::size_t c = 0; c < old.columns.size(); ++c) names += (c ? "," : "") + old.columns[c];
       if (names + "\n" == header_)

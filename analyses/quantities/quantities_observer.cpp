@@ -18,7 +18,7 @@ void QuantitiesObserver::observe(const Run& run, const StepInfo& info) {
   const StateView view = model.view();
   if (!started_) {
     started_ = true;
-    if (info.step > 0) table_.resume_from(path_, info.step);
+    if (info.first_step > 0) table_.resume_from(path_, info.first_step);
   }
   table_.begin_row(std::to_string(info.step) + "," + format_double(info.time) + "," + format_double(info.load_factor));
   for (const Body& b : model.bodies())

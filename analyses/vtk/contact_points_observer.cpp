@@ -68,7 +68,7 @@ void ContactPointsObserver::observe(const Run& run, const StepInfo& info) {
   make_directories(folder_);
   if (!started_) {  // a resumed run keeps the earlier entries
     started_ = true;
-    if (info.step > 0) entries_ = read_pvd_before(folder_, stem_, info.step);
+    if (info.first_step > 0) entries_ = read_pvd_before(folder_, stem_, info.first_step);
   }
   char step[32];
   std::snprintf(step, sizeof step, "_%06d.vtu", info.step);

@@ -151,8 +151,8 @@ void VtkObserver::observe(const Run& run, const StepInfo& info) {
   make_directories(folder_);  // here, not at scene load (loading writes nothing)
   if (!started_) {
     started_ = true;
-    if (info.step > 0)
-      for (auto& o : bodies_) keep_history(o, info.step);
+    if (info.first_step > 0)
+      for (auto& o : bodies_) keep_history(o, info.first_step);
   }
   for (int b = 0; b < int(bodies_.size()) && b < int(model.bodies().size()); ++b) {
     BodyOutput& o = bodies_[b];

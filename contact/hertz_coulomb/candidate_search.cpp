@@ -1,5 +1,7 @@
 #include "candidate_search.hpp"
 
+#include <algorithm>
+
 #include <stdexcept>
 
 namespace tendril::hertz_coulomb {
@@ -151,6 +153,10 @@ void CandidateSearch::search(const std::vector<Vec3>& cp, const std::vector<Vec3
     ++stats_.type_searches[int(PairType::sheet_sheet)];
     stats_.box_tests[int(PairType::sheet_sheet)] += sheet_tree_.last_box_tests();
   }
+  // The trees list pairs in the order of their nodes, which depends on when they were last
+  // built; sorted, the candidates (and the sums over them) are the same whether the tree was
+  // refitted since the run began or built afresh on a resume.
+  for (auto& p : pairs_) std::sort(p.begin(), p.end());
 }
 
 bool CandidateSearch::covers(const std::vector<Vec3>& cp, const std::vector<Vec3>& sp) const {

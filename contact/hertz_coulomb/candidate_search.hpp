@@ -65,6 +65,8 @@ class CandidateSearch {
   // sheet_sheet: (triangle, triangle) with i < j.
   const CandidatePairs& pairs(PairType type) const { return pairs_[int(type)]; }
   const SearchStats& stats() const { return stats_; }
+  // A resumed run continues the counts of the run it resumes.
+  void restore_type_searches(const std::array<std::uint64_t, 3>& counts) { stats_.type_searches = counts; }
   const CapsuleSet& capsules() const { return capsules_; }
   const SheetSet& sheets() const { return sheets_; }
   const PairSelection& selection() const { return selection_; }

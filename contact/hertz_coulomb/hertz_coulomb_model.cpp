@@ -9,6 +9,7 @@
 #include <contact_law/node_masses.hpp>
 
 #include "contact_area.hpp"
+#include "lag_record.hpp"
 #include "segment_remap.hpp"
 
 namespace tendril::hertz_coulomb {
@@ -118,13 +119,15 @@ void HertzCoulomb::on_layout_change(const LayoutChange& change, const StateView&
   candidates_.clear();
   couplings_.clear();
   ++version_;
-  masses_known_ = false;  // the inserted vertices' masses (restitution damping)
   if (restored) {
     if (restored_segments != history_segments_)
       throw Error("hertz_coulomb: the restored contact histories belong to a mesh of " + std::to_string(restored_segments) +
                   " capsules, the model has " + std::to_string(history_segments_));
     return;
   }
+  // After a remesh the state is evaluated afresh (its reported lags are the new search's).
+  reported_.clear();
+  reported_q_begin_.clear();
   // Move every committed contact to the capsules its primitives became. A split capsule's
   // contact goes to the piece nearest the partner at the committed state: the history is a
   // relative position of the two material points (and their spring's anchor), which the next
@@ -186,7 +189,6 @@ std::vector<Vec3> HertzCoulomb::vertex_velocities(const StateView& s) const {
 }
 
 void HertzCoulomb::node_masses(const StateView& s) {
-  masses_known_ = true;
   const std::vector<double> node_mass = contact_law::node_masses(bodies_, s);
   vertex_mass_.assign(geometry_.num_vertices(), 0.0);
   for (int v = 0; v < geometry_.num_vertices(); ++v) {
@@ -312,7 +314,9 @@ VertexStencil HertzCoulomb::pair_stencil(PairType type, int a, int b, const int*
 }
 
 void HertzCoulomb::begin_step(const StateView& s, const StepContext& ctx) {
-  if (!masses_known_ && damping_.kind == Damping::Kind::restitution) node_masses(s);
+  // The restitution dashpot's m* from the masses at the step's beginning: a growing body gains
+  // mass, and a resumed run, which has only the state it starts from, must find the same.
+  if (damping_.kind == Damping::Kind::restitution) node_masses(s);
   geometry_.refresh(s);
   if (!sheet_reference_.built() && search_->selection().sheet_sheet && s.X)
     sheet_reference_ = SheetReferenceExclusion(vertex_positions(s.X), search_->sheets().vertices, search_->sheets().body,
@@ -320,7 +324,8 @@ void HertzCoulomb::begin_step(const StateView& s, const StepContext& ctx) {
   if (s.q) q_begin_.assign(s.q, s.q + 4 * std::size_t(s.num_nodes));
   const std::vector<Vec3> x = vertex_positions(s.x);
   const std::vector<Vec3> vel = vertex_velocities(s);
-  search_->set_skin(std::max(skin_now_, retry_skin_));
+  // (A resumed run's look at its first state uses that state's step's skin, which it reports.)
+  search_->set_skin(restore_reported_ && !ctx.opens_step && reported_skin_ > 0 ? reported_skin_ : std::max(skin_now_, retry_skin_));
   // A swept search: how far each vertex went in the trial that left the skin.
   std::vector<double> swept;
   if (ctx.sweep_to) {
@@ -412,6 +417,9 @@ void HertzCoulomb::begin_step(const StateView& s, const StepContext& ctx) {
       c.history = it == committed_.end() ? new_contact(xr) : carry_over(it->second.history, it->second.x_rel, xr, c.lag.friction.normal);
       next.push_back(std::move(c));
     }
+  uncounted_ = false;
+  if (restore_reported_ && !ctx.opens_step) restore_reported(next);
+  restore_reported_ = false;  // a step (a rejected one's retry too) starts with its own lags
   // The pattern changes only when the candidate set does.
   bool same = next.size() == candidates_.size();
   for (std::size_t k = 0; same && k < next.size(); ++k)
@@ -460,7 +468,7 @@ void HertzCoulomb::evaluate(const StateView& s, LocalSink& sink) {
     const PairResult r =
         evaluate_pair(c.type, c.law, c.lag, c.history, xv, vel.empty() ? nullptr : vv, tangent_, sections_at(c, s, sec));
     if (!r.active && !r.friction_evaluated) continue;
-    friction_evaluations_ += r.friction_evaluated;
+    if (!uncounted_) friction_evaluations_ += r.friction_evaluated;
     // Internal force g = dE/dq = -(vertex force); tangent K = dg/dq = stiffness.
     const Eigen::VectorXd grad = -r.force;
     // Implicit dynamics moves the velocities with the positions (dv/dx = gamma/(beta h)): the
@@ -495,9 +503,13 @@ void HertzCoulomb::accept_step(const StateView& s) {
   const std::vector<Vec3> x = vertex_positions(s.x);
   std::map<Key, Committed> next;
   double friction = 0, damping_power = 0;
+  reported_.clear();
+  reported_q_begin_.clear();
   for (std::size_t k = 0; k < candidates_.size(); ++k) {
     const Candidate& c = candidates_[k];
     if (!res[k].friction_evaluated && !res[k].active) continue;
+    reported_.push_back({{int(c.type), c.a, c.b}, c.lag, c.history});
+    if (c.rotations && reported_q_begin_.empty()) reported_q_begin_ = q_begin_;
     Vec3 xv[max_pair_vertices];
     for (int i = 0; i < c.nv; ++i) xv[i] = x[c.vertices[i]];
     Sections sec;
@@ -530,7 +542,32 @@ std::vector<double> HertzCoulomb::save_history() const {
   h.push_back(double(history_segments_));  // the capsule count the keys refer to (a layout change follows)
   h.push_back(damping_power_);              // the dashpot's last power (its work is a trapezoidal sum)
   h.push_back(skin_now_);                   // the adapted skin of the next step
+  // The counts the quantities report, and the accepted state's reporting lags.
+  const auto& searches = search_->stats().type_searches;
+  h.insert(h.end(), {double(friction_evaluations_), double(searches[0]), double(searches[1]), double(searches[2]), search_->skin()});
+  h.push_back(double(reported_.size()));
+  for (const ReportedPair& r : reported_) {
+    h.insert(h.end(), {double(std::get<0>(r.key)), double(std::get<1>(r.key)), double(std::get<2>(r.key))});
+    append_lag(r.lag, h);
+    contact_law::append_history(r.history, h);
+  }
+  h.push_back(double(reported_q_begin_.size()));
+  h.insert(h.end(), reported_q_begin_.begin(), reported_q_begin_.end());
   return h;
+}
+
+void HertzCoulomb::restore_reported(std::vector<Candidate>& candidates) {
+  std::map<Key, const ReportedPair*> by_key;
+  for (const ReportedPair& r : reported_) by_key[r.key] = &r;
+  for (Candidate& c : candidates) {
+    const auto it = by_key.find({int(c.type), c.a, c.b});
+    if (it == by_key.end()) continue;
+    c.lag = it->second->lag;
+    c.history = it->second->history;
+  }
+  if (!reported_q_begin_.empty()) q_begin_ = reported_q_begin_;
+  search_->restore_type_searches(restored_searches_);
+  uncounted_ = true;  // until the next step begins
 }
 
 void HertzCoulomb::load_history(const std::vector<double>& h) {
@@ -539,6 +576,9 @@ void HertzCoulomb::load_history(const std::vector<double>& h) {
     dissipated_friction_ = dissipated_damping_ = damping_power_ = 0;
     skin_now_ = base_skin_;
     history_segments_ = int(geometry_.segments().size());
+    reported_.clear();
+    reported_q_begin_.clear();
+    restore_reported_ = false;
     return;
   }
   dissipated_friction_ = h[0];
@@ -556,6 +596,25 @@ void HertzCoulomb::load_history(const std::vector<double>& h) {
   history_segments_ = h.size() > end ? int(h[end]) : int(geometry_.segments().size());
   damping_power_ = h.size() > end + 1 ? h[end + 1] : 0.0;  // absent in checkpoints written before it
   skin_now_ = h.size() > end + 2 ? h[end + 2] : base_skin_;
+  reported_.clear();
+  reported_q_begin_.clear();
+  std::size_t o = end + 3;
+  if (h.size() < o + 6) return;  // a checkpoint written before the reporting lags
+  // A counter of work done: a resumed run continues it, a rejected step's restore keeps its trials.
+  friction_evaluations_ = std::max(friction_evaluations_, std::uint64_t(h[o]));
+  restored_searches_ = {std::uint64_t(h[o + 1]), std::uint64_t(h[o + 2]), std::uint64_t(h[o + 3])};
+  reported_skin_ = h[o + 4];
+  const std::size_t reported = std::size_t(h[o + 5]);
+  o += 6;
+  constexpr std::size_t per_pair = 3 + lag_values + contact_law::history_values;
+  if (h.size() < o + reported * per_pair + 1) throw Error("hertz_coulomb: the checkpoint's contact history is cut short");
+  for (std::size_t k = 0; k < reported; ++k, o += per_pair)
+    reported_.push_back({{int(h[o]), int(h[o + 1]), int(h[o + 2])}, read_lag(h.data() + o + 3),
+                         contact_law::read_history(h.data() + o + 3 + lag_values)});
+  const std::size_t q = std::size_t(h[o++]);
+  if (h.size() < o + q) throw Error("hertz_coulomb: the checkpoint's contact history is cut short");
+  reported_q_begin_.assign(h.begin() + std::ptrdiff_t(o), h.begin() + std::ptrdiff_t(o + q));
+  restore_reported_ = true;
 }
 
 std::vector<std::pair<std::string, double>> HertzCoulomb::quantities(const StateView& s) const {

@@ -126,7 +126,6 @@ class HertzCoulomb final : public ContactModel {
   std::map<std::tuple<int, int, int>, PairLaw> laws_;  // (type, body a, body b)
   std::vector<double> vertex_mass_;
   std::vector<double> q_begin_;  // the nodes' orientations at the step's beginning
-  bool masses_known_ = false;
 
   std::vector<Candidate> candidates_;
   std::vector<Candidate> spare_candidates_;  // the last step's list before, kept for its storage
@@ -139,6 +138,22 @@ class HertzCoulomb final : public ContactModel {
   // (P_begin + P_end) dt / 2, second order like the integrators' own work sums.
   double damping_power_ = 0;
   std::uint64_t friction_evaluations_ = 0;
+  // The accepted state is reported (energy, stick and slip) with its step's lag, frozen at that
+  // step's beginning: the pairs acting in it keep that lag and history here, and a checkpoint
+  // keeps them, so a resumed run reports its first state as the uninterrupted run did.
+  struct ReportedPair {
+    Key key;
+    PairLag lag;
+    FrictionHistory history;
+  };
+  std::vector<ReportedPair> reported_;
+  std::vector<double> reported_q_begin_;  // that step's q_begin_, when a reported pair rotates
+  // Loaded from a checkpoint: the next search (the resumed run's look at its first state) gives
+  // its candidates the reported lags and is not counted, as the uninterrupted run made none.
+  bool restore_reported_ = false, uncounted_ = false;
+  std::array<std::uint64_t, 3> restored_searches_{};
+  double reported_skin_ = 0;  // the skin of the step that ended there
+  void restore_reported(std::vector<Candidate>& candidates);
 };
 
 }  // namespace tendril::hertz_coulomb

@@ -56,7 +56,10 @@ class RunImpl final : public Run {
     return out;
   }
 
-  void step_accepted(const StepInfo& info) override {
+  void step_accepted(const StepInfo& given) override {
+    if (first_step_ < 0) first_step_ = given.step;
+    StepInfo info = given;
+    info.first_step = first_step_;
     last_ = info;
     have_last_ = true;
     if (info.step > 0) stats_.steps = std::max(stats_.steps, info.step);
@@ -143,6 +146,7 @@ class RunImpl final : public Run {
   StepInfo last_;
   bool have_last_ = false;
   std::vector<int> last_observed_;
+  int first_step_ = -1;  // of the first step_accepted call: 0, or where a resumed run began
   double fraction_ = 0, last_print_ = -1e9;
   std::size_t width_ = 0;
   bool shown_ = false;

@@ -287,12 +287,13 @@ bool System::pattern_stale() const {
   return false;
 }
 
-void System::search(const double* sweep_to) {
+void System::search(const double* sweep_to, bool opens_step) {
   {
     ScopedTimer t(timers_, "contact");
     StepContext ctx;
     ctx.t0 = model_.state().t;
     ctx.sweep_to = sweep_to;
+    ctx.opens_step = opens_step;
     const StateView v = model_.view();
     for (auto* c : model_.contributions()) c->begin_step(v, ctx);
     ++searches_;
@@ -306,7 +307,7 @@ void System::search(const double* sweep_to) {
 
 void System::evaluate(bool with_tangent) {
   const auto contribs = model_.contributions();
-  if (!in_step_ && !searched_) search(nullptr);
+  if (!in_step_ && !searched_) search(nullptr, false);
   ScopedTimer t(timers_, "assembly");
   if (pattern_stale()) {
     if (in_step_)
@@ -534,7 +535,7 @@ void System::restore(const State& s) {
 void System::begin_step() {
   if (in_step_) throw Error("begin_step: the previous step was neither accepted nor rejected");
   start_ = save();
-  search(nullptr);
+  search(nullptr, true);
   in_step_ = true;
 }
 
@@ -569,7 +570,7 @@ void System::restart_step_with_sweep() {
   const State start = start_;
   restore(start);
   start_ = start;
-  search(trial_x.data());
+  search(trial_x.data(), true);
   in_step_ = true;
 }
 

@@ -115,7 +115,6 @@ void NewmarkIntegrator::run(Run& run) {
     const double remaining = c.t_end - model.state().t;
     const double h_try = remaining <= 1.1 * h ? remaining : h;
     StepTransaction transaction(run);
-    inertia.assemble(sys);  // at t_n: growing bodies gain mass with their length
     StepResult r;
     do r = stepper.solve(sys.step_start(), h_try);
     while (r.converged && transaction.restart_if_outside_skin());
@@ -161,9 +160,12 @@ void NewmarkIntegrator::run(Run& run) {
     // and accelerations interpolated by the element); the inertia follows the new layout.
     if (sys.remesh()) {
       sys.evaluate(true);
-      inertia.assemble(sys);
       stepper.extend_pseudo_acceleration(model.state());
     }
+    // At t_n+1, for its energy row and the next step: growing bodies gain mass with their
+    // length. (Here rather than at the step's beginning, so a resumed run, which assembles it
+    // at its first state, reports that state's kinetic energy as this run does.)
+    inertia.assemble(sys);
 
     // Next step: the error controller (local error ~ h^3) limited by the Newton effort.
     if (s_.adaptive) {

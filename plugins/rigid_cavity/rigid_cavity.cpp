@@ -54,7 +54,6 @@ void RigidCavity::on_layout_change(const LayoutChange& change, const StateView&)
   for (auto& b : bodies_)
     if (b.first_node == change.body_first_node) b.num_nodes = change.body_num_nodes;
   build_points();
-  masses_known_ = false;  // the new points' masses (restitution damping)
   ++version_;
 }
 
@@ -152,8 +151,10 @@ PointResult RigidCavity::result_at(const StateView& s, int g) const {
   return contact_law::evaluate_point(laws_[g], lag_[g], history_[g], x, d, moving ? &v : nullptr, rotates ? &sec : nullptr);
 }
 
-void RigidCavity::begin_step(const StateView& s, const StepContext&) {
-  if (!masses_known_ && !laws_.empty() && laws_[0].damping.kind == contact_law::Damping::Kind::restitution) {
+void RigidCavity::begin_step(const StateView& s, const StepContext& ctx) {
+  // The restitution dashpot's m* from the masses at the step's beginning: a growing body gains
+  // mass, and a resumed run, which has only the state it starts from, must find the same.
+  if (!laws_.empty() && laws_[0].damping.kind == contact_law::Damping::Kind::restitution) {
     const std::vector<double> m = contact_law::node_masses(bodies_, s);
     for (int g = 0; g < groups_.size(); ++g) {
       double mass = 0;
@@ -161,7 +162,6 @@ void RigidCavity::begin_step(const StateView& s, const StepContext&) {
       laws_[g].effective_mass = mass;
     }
   }
-  masses_known_ = true;
   if (s.q) {
     q_begin_.assign(4 * std::size_t(groups_.size()), 0.0);
     for (int g = 0; g < groups_.size(); ++g) {
@@ -181,6 +181,17 @@ void RigidCavity::begin_step(const StateView& s, const StepContext&) {
     const auto it = committed_.find(g);
     history_[g] = it == committed_.end() ? contact_law::new_contact(slip) : it->second;
   }
+  uncounted_ = false;
+  if (restore_reported_ && !ctx.opens_step) {
+    for (const ReportedPoint& r : reported_) {
+      if (r.group >= groups_.size()) continue;
+      lag_[r.group] = r.lag;
+      history_[r.group] = r.history;
+      if (q_begin_.size() >= 4 * std::size_t(r.group + 1)) std::copy(r.q_begin.begin(), r.q_begin.end(), q_begin_.begin() + 4 * r.group);
+    }
+    uncounted_ = true;  // until the next step begins
+  }
+  restore_reported_ = false;  // a step (a rejected one's retry too) starts with its own lags
 }
 
 void RigidCavity::evaluate(const StateView& s, LocalSink& sink) {
@@ -189,7 +200,7 @@ void RigidCavity::evaluate(const StateView& s, LocalSink& sink) {
   for (int g = 0; g < groups_.size(); ++g) {
     const PointResult r = result_at(s, g);
     if (!r.active && !r.friction_evaluated) continue;
-    friction_evaluations_ += r.friction_evaluated;
+    if (!uncounted_) friction_evaluations_ += r.friction_evaluated;
     const int* nodes = groups_.group(g);
     const int count = groups_.group_size(g);
     const std::vector<double>& w = weights_[g];
@@ -227,9 +238,13 @@ void RigidCavity::accept_step(const StateView& s) {
   // The trial anchors and dissipation of the accepted state itself.
   std::map<int, FrictionHistory> next;
   double friction = 0, damping_power = 0;
+  reported_.clear();
   for (int g = 0; g < groups_.size(); ++g) {
     const PointResult r = result_at(s, g);
     if (!r.active && !r.friction_evaluated) continue;
+    ReportedPoint rep{g, lag_[g], history_[g], {0, 0, 0, 0}};
+    if (q_begin_.size() >= 4 * std::size_t(g + 1)) std::copy(q_begin_.begin() + 4 * g, q_begin_.begin() + 4 * g + 4, rep.q_begin.begin());
+    reported_.push_back(rep);
     // A point that touched down in this step starts stuck where it touched. A beam section's
     // stretch moves from its surface point at the step's end onto the next step's contact point
     // (x - r m with the wall normal m there): rolling is no slip.
@@ -259,6 +274,14 @@ std::vector<double> RigidCavity::save_history() const {
     h.push_back(double(g));
     contact_law::append_history(history, h);
   }
+  h.push_back(double(friction_evaluations_));
+  h.push_back(double(reported_.size()));
+  for (const ReportedPoint& r : reported_) {
+    h.push_back(double(r.group));
+    contact_law::append_lag(r.lag, h);
+    contact_law::append_history(r.history, h);
+    h.insert(h.end(), r.q_begin.begin(), r.q_begin.end());
+  }
   return h;
 }
 
@@ -266,13 +289,32 @@ void RigidCavity::load_history(const std::vector<double>& h) {
   committed_.clear();
   if (h.empty()) {
     dissipated_friction_ = dissipated_damping_ = 0;
+    reported_.clear();
+    restore_reported_ = false;
     return;
   }
   dissipated_friction_ = h[0];
   dissipated_damping_ = h[1];
   const std::size_t n = std::size_t(h[2]);
-  for (std::size_t k = 0, o = 3; k < n; ++k, o += 1 + contact_law::history_values)
+  std::size_t o = 3;
+  for (std::size_t k = 0; k < n; ++k, o += 1 + contact_law::history_values)
     committed_[int(h[o])] = contact_law::read_history(h.data() + o + 1);
+  reported_.clear();
+  if (h.size() < o + 2) return;  // a checkpoint written before the reporting lags
+  // A counter of work done: a resumed run continues it, a rejected step's restore keeps its trials.
+  friction_evaluations_ = std::max(friction_evaluations_, std::uint64_t(h[o]));
+  const std::size_t reported = std::size_t(h[o + 1]);
+  o += 2;
+  constexpr std::size_t per_point = 1 + contact_law::lag_values + contact_law::history_values + 4;
+  if (h.size() < o + reported * per_point) throw Error("rigid_cavity: the checkpoint's contact history is cut short");
+  for (std::size_t k = 0; k < reported; ++k, o += per_point) {
+    ReportedPoint r{int(h[o]), contact_law::read_lag(h.data() + o + 1),
+                    contact_law::read_history(h.data() + o + 1 + contact_law::lag_values), {}};
+    std::copy(h.begin() + std::ptrdiff_t(o + 1 + contact_law::lag_values + contact_law::history_values),
+              h.begin() + std::ptrdiff_t(o + per_point), r.q_begin.begin());
+    reported_.push_back(r);
+  }
+  restore_reported_ = true;
 }
 
 std::vector<std::pair<std::string, double>> RigidCavity::quantities(const StateView& s) const {

@@ -15,6 +15,7 @@
 // (the symmetric friction tangent) and takes its committed anchor; accept_step commits the
 // trial anchors of the accepted state; a rejected step leaves them as they were; the anchors
 // and the dissipated energies are the checkpointed history.
+#include <array>
 #include <map>
 #include <memory>
 #include <vector>
@@ -75,7 +76,6 @@ class RigidCavity final : public ContactModel {
   double R_ = 0;
   TimeFunctionPtr scale_;        // R(t) = R * scale(t): a shrinking cavity
   PlaneWall wall_plane_;
-  bool masses_known_ = false;
   std::uint64_t version_ = 0;
   // What build_points needs to give every point its law.
   std::vector<contact_law::Elastic> material_;  // per body; empty when a given k needs none
@@ -91,6 +91,17 @@ class RigidCavity final : public ContactModel {
   std::map<int, FrictionHistory> committed_;  // anchors of the points in contact
   double dissipated_friction_ = 0, dissipated_damping_ = 0;  // committed totals
   std::uint64_t friction_evaluations_ = 0;
+  // The accepted state is reported (energy, stick and slip) with its step's lag and history: the
+  // points acting in it keep them here, and a checkpoint keeps them, so a resumed run reports
+  // its first state as the uninterrupted run did (its first look there is not counted either).
+  struct ReportedPoint {
+    int group;
+    PointLag lag;
+    FrictionHistory history;
+    std::array<double, 4> q_begin;
+  };
+  std::vector<ReportedPoint> reported_;
+  bool restore_reported_ = false, uncounted_ = false;
 };
 
 }  // namespace tendril::cavity

@@ -5,6 +5,9 @@
 // entry; plugin folders others can write to are refused.
 #include <sys/stat.h>
 
+#include <algorithm>
+#include <cmath>
+#include <functional>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -301,6 +304,68 @@ TEST_F(Robust, ResumingIntoTheSameFolderKeepsTheOrderParameters) {
   EXPECT_EQ(steps_of(resumed), steps_of(whole));
   EXPECT_EQ(resumed, whole);
   EXPECT_EQ(read(out / "order_parameters.json"), read(dir_ / "whole" / "order_parameters.json"));
+}
+
+// A contact run stopped past the contacts' onset and resumed into its folder writes every file
+// the uninterrupted run writes, to the bit: the trajectory (the candidate pairs in one order,
+// however the search's trees were built; the dashpot's masses of the step's beginning) and the
+// resume step's own row, which the uninterrupted run reported with the lags frozen at that
+// step's beginning (saved with the histories). Full Newton: a kept factorization is not in a
+// checkpoint (docs/dynamics.md).
+void expect_resumed_run_is_the_whole(const fs::path& dir, const std::string& scene, const std::string& settings, int stop,
+                                     const std::function<void(const std::string& quantities)>& at_stop) {
+  const fs::path out = dir / "cut", whole = dir / "whole";
+  Result r = tendril("run '" + scene + "' --out '" + out.string() + "'" + settings + " --set integrator.max_steps=" + std::to_string(stop));
+  ASSERT_EQ(r.status, 4) << r.output;
+  at_stop(read(out / "quantities.csv"));
+  r = tendril("run '" + scene + "' --out '" + out.string() + "'" + settings + " --set integrator.resume_from='" +
+              (out / "checkpoint.txt").string() + "'");
+  ASSERT_EQ(r.status, 0) << r.output;
+  r = tendril("run '" + scene + "' --out '" + whole.string() + "'" + settings);
+  ASSERT_EQ(r.status, 0) << r.output;
+  ASSERT_GT(steps_of(read(whole / "energy.csv")).size(), std::size_t(stop + 50));
+  for (const char* f : {"energy.csv", "quantities.csv", "order_parameters.csv", "order_parameters.json"})
+    EXPECT_EQ(read(out / f), read(whole / f)) << f;
+}
+
+// The value of a quantities.csv column in the row of a step.
+double quantity_at(const std::string& csv, const std::string& column, int step) {
+  std::istringstream in(csv);
+  std::string line, cell;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  for (std::istringstream h(line); std::getline(h, cell, ',');) names.push_back(cell);
+  const auto col = std::find(names.begin(), names.end(), column);
+  if (col == names.end()) return NAN;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    for (std::istringstream c(line); std::getline(c, cell, ',');) cells.push_back(cell);
+    if (!cells.empty() && std::stoi(cells[0]) == step) return std::stod(cells[std::size_t(col - names.begin())]);
+  }
+  return NAN;
+}
+
+// The growing ring just past its first self-contact (l* ~ 2.08): capsule pairs blending their
+// point and line laws, and the wall. order_parameters every 10th step: the resumed run first
+// writes at 290, after the kept rows before 285.
+TEST_F(Robust, ARingResumedPastItsFirstSelfContactContinuesToTheBit) {
+  expect_resumed_run_is_the_whole(dir_, TENDRIL_SOURCE_DIR "/scenes/paper/ring_in_rigid_sphere_contact.yaml",
+                                  " --quiet --set resolution=128 --set l_end=2.5 --set integrator.newton=full", 285,
+                                  [](const std::string& q) {
+                                    EXPECT_GT(quantity_at(q, "hertz_coulomb.contacts_filament_filament", 285), 0);
+                                  });
+}
+
+// A ring growing in a sheet with friction (stick and slip) and restitution damping, whose
+// dashpot's m* follows the growing mass.
+TEST_F(Robust, ARingInASheetResumedWithFrictionContinuesToTheBit) {
+  expect_resumed_run_is_the_whole(dir_, TENDRIL_SOURCE_DIR "/scenes/paper/ring_in_sheet.yaml",
+                                  " --quiet --set level=2 --set resolution=48 --set l_end=1.6 --set mu=0.5"
+                                  " --set integrator.newton=full --set observers.2.every=1000",
+                                  200, [](const std::string& q) {
+                                    EXPECT_GT(quantity_at(q, "hertz_coulomb.slip", 200), 0);
+                                    EXPECT_GT(quantity_at(q, "hertz_coulomb.stick", 200), 0);
+                                  });
 }
 
 // --- leftovers of killed runs, write errors that say why ---

@@ -20,10 +20,10 @@ common = importlib.import_module("tendril_repro.common")
 failures = []
 # Full Newton resumes to the bit (a kept factorization, newton: reuse or krylov, is not in a
 # checkpoint: such a run resumes within the Newton tolerance, docs/dynamics.md). To l = 2, before
-# the ring's first self-contact (l* ~ 2.08): resumed past it, the contact energy at the resume
-# step differs from the uninterrupted run's by ~2e-4 of itself (found by this test; open, see
-# docs/dynamics.md). The tighter error tolerance makes the run a few seconds long, so the SIGINT
-# lands in its middle.
+# the ring's first self-contact (l* ~ 2.08), as this tests the runner; resuming past contact is
+# tested through the CLI (Robust.ARingResumedPastItsFirstSelfContactContinuesToTheBit, a defect
+# this test first found). The tighter error tolerance makes the run a few seconds long, so the
+# SIGINT lands in its middle.
 SETTINGS = {"resolution": 256, "l_end": 2.0, "integrator.newton": "full", "integrator.error_tolerance": 2e-5}
 SCENE = "ring.yaml"
 

@@ -276,16 +276,26 @@ TEST(RigidWallFriction, TrialsLeaveTheCommittedAnchorsAndARejectRestoresThemExac
   wall.begin_step(model.view(), {});
   wall.accept_step(model.view());  // every node in contact, stuck where it rests
   const std::vector<double> committed = wall.save_history();
-  ASSERT_EQ(committed.size(), 3u + 4u * 5u);  // dissipated totals, count, 4 x (node, anchor, sliding)
+  // Dissipated totals, count, 4 x (node, anchor, sliding); friction evaluations, count, and the
+  // 4 points acting in the accepted state x (node, lag, history, orientation at the step's beginning).
+  ASSERT_EQ(committed.size(), 3u + 4u * 5u + 2u + 4u * (1u + 6u + 4u + 4u));
   wall.begin_step(model.view(), {});
   const tendril::State start = model.state();
   for (int n = 0; n < 4; ++n) {  // a trial 1 mm down the slope: every node slips
     model.state().x[3 * n] += 1e-3 * std::cos(theta);
     model.state().x[3 * n + 2] -= 1e-3 * std::sin(theta);
   }
+  // Entry 23 counts the friction evaluations, work done rather than history: a trial adds to
+  // it, a rejected step's restore keeps it, a resumed run continues it.
+  constexpr std::size_t evaluations = 3 + 4 * 5;
+  auto without_count = [&](std::vector<double> h) {
+    h.erase(h.begin() + evaluations);
+    return h;
+  };
   NullSink sink;
   wall.evaluate(model.view(), sink);
-  EXPECT_EQ(wall.save_history(), committed);  // a trial changes nothing committed
+  EXPECT_EQ(without_count(wall.save_history()), without_count(committed));  // a trial changes nothing committed
+  EXPECT_EQ(wall.save_history()[evaluations], committed[evaluations] + 4);
   EXPECT_EQ(sc.quantity("slip"), 4.0);
   wall.accept_step(model.view());
   const std::vector<double> moved = wall.save_history();
@@ -294,7 +304,8 @@ TEST(RigidWallFriction, TrialsLeaveTheCommittedAnchorsAndARejectRestoresThemExac
   // What the kernel does on a rejected step: the state and the committed history come back.
   model.state() = start;
   wall.load_history(committed);
-  EXPECT_EQ(wall.save_history(), committed);
+  EXPECT_EQ(without_count(wall.save_history()), without_count(committed));
+  EXPECT_EQ(wall.save_history()[evaluations], committed[evaluations] + 4);
   wall.begin_step(model.view(), {});
   EXPECT_EQ(sc.quantity("slip"), 0.0);
   EXPECT_EQ(sc.quantity("stick"), 4.0);

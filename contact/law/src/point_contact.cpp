@@ -15,6 +15,20 @@ PointLaw make_point_law(const Elastic& body, const Elastic& surface, double radi
   return law;
 }
 
+void append_lag(const PointLag& lag, std::vector<double>& out) {
+  const FrictionLag& f = lag.friction;
+  out.insert(out.end(), {f.normal.x(), f.normal.y(), f.normal.z(), f.normal_force, f.stiffness, lag.touching ? 1.0 : 0.0});
+}
+
+PointLag read_lag(const double* v) {
+  PointLag lag;
+  lag.friction.normal = Vec3(v[0], v[1], v[2]);
+  lag.friction.normal_force = v[3];
+  lag.friction.stiffness = v[4];
+  lag.touching = v[5] != 0;
+  return lag;
+}
+
 PointLag begin_point_step(const PointLaw& law, const SurfaceDistance& d, const Vec3* v) {
   PointLag lag;
   lag.friction.normal = d.normal;

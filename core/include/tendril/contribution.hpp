@@ -55,6 +55,10 @@ struct StepContext {
   // (3 per node) of that trial. The search must then cover the motion from the committed
   // positions to these (e.g. boxes around both), so the redone step sees every contact.
   const double* sweep_to = nullptr;
+  // False when the kernel only looks at a state outside a step: a resumed run's first state,
+  // the state after a remesh. A contribution that saved how it reported its last accepted
+  // state (its lags) may report it so then; a step, also a rejected step's retry, starts afresh.
+  bool opens_step = true;
 };
 
 class Contribution {

@@ -19,6 +19,9 @@ struct StepInfo {
   double load_factor = 0.0;  // statics: the load factor (= pseudo-time); dynamics: 0
   double residual_norm = 0.0;
   bool final = false;        // the last call of the run
+  // The step this run began at: 0, or a resumed run's first step (an observer resumed into
+  // its folder keeps the earlier run's rows before it; with every: N it may first see a later one).
+  int first_step = 0;
   // The integrator's own numbers after the step, by name (dynamics: "kinetic", "internal",
   // "work_external", "work_damping", "balance", "error_estimate"); observers write them.
   std::vector<std::pair<std::string, double>> scalars;

@@ -122,7 +122,7 @@ class System {
   void apply_prescribed();
   void update_slaves();  // tie slaves' positions from their masters
   void equation_terms(int dof, std::vector<std::pair<int, double>>& out) const;
-  void search(const double* sweep_to);  // contributions' begin_step, then the pattern
+  void search(const double* sweep_to, bool opens_step);  // contributions' begin_step, then the pattern
   bool pattern_stale() const;
 
   Model& model_;

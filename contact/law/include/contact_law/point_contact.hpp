@@ -13,6 +13,8 @@
 // energy (2/5) k delta^(5/2). Friction acts between the point and the surface point it touches,
 // which is fixed in space (a rigid wall does not slide): its relative position is x itself, and
 // its normal, normal force and k_t are lagged at the step's beginning (friction.hpp).
+#include <vector>
+
 #include <Eigen/Core>
 
 #include "contact_law/friction.hpp"
@@ -49,6 +51,10 @@ struct PointLag {
 };
 // v may be null (no velocities: no dashpot).
 PointLag begin_point_step(const PointLaw& law, const SurfaceDistance& d, const Vec3* v);
+// A lag as plain numbers for checkpoints (normal, F_n, k_t, touching), exact as the histories.
+inline constexpr int lag_values = 6;
+void append_lag(const PointLag& lag, std::vector<double>& out);
+PointLag read_lag(const double* values);  // lag_values numbers
 
 struct PointResult {
   bool active = false;        // overlapping
