@@ -84,7 +84,7 @@ void NewmarkIntegrator::run(Run& run) {
       cp.vectors["pseudo_acceleration"] = stepper.pseudo_acceleration();
     cp.scalars = {{"h_next", h}, {"steps", double(accepted)}, {"work_external", work.external},
                   {"work_damping", work.damping}, {"damping_mass", damping_mass},
-                  {"solver_ldlt", sys.solver().kind() == Factorization::LDLT ? 1.0 : 0.0},
+                  {"solver_ldlt", stepper.next_factorization_ldlt() ? 1.0 : 0.0},
                   {"last_iterations", double(last_iterations)}, {"last_residual", last_residual}, {"last_error", last_error}};
     return cp;
   };
@@ -210,6 +210,9 @@ void NewmarkIntegrator::run(Run& run) {
   run.log("newmark: " + reason + " at t = " + format_number(model.state().t) + "; kinetic " + format_number(T) + ", internal " + format_number(U) +
           ", external work " + format_number(work.external) + ", damping work " + format_number(work.damping) + ", balance " +
           format_number(T + U + work.damping - work.external));
+  if (stepper.ldlt_switches_ > 0)
+    run.log("newmark: the solver switched to LDL^T " + std::to_string(stepper.ldlt_switches_) + " times and back to Cholesky " +
+            std::to_string(stepper.cholesky_returns_) + " times");
   if (s_.tangent == NewmarkSettings::Tangent::Krylov)
     run.log("newmark: " + std::to_string(stats.factorizations) + " factorizations, " +
             std::to_string(stepper.krylov_iterations_) + " GMRES iterations preconditioned by them");

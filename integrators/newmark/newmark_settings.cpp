@@ -64,7 +64,8 @@ Schema newmark_schema() {
       .defaults(std::int64_t(4))
       .at_least(1);
   s.string("indefinite", "when the effective tangent is not positive definite: ldlt (switch the solver to "
-                         "LDL^T for the rest of the run) or reject (reject the step and retry with a smaller dt)")
+                         "LDL^T until a factorization finds it definite again) or reject (reject the step and retry with a "
+                         "smaller dt)")
       .one_of({"ldlt", "reject"})
       .defaults(std::string("ldlt"));
   s.boolean("line_search", "halve a Newton correction that raised the residual (up to 4 times) before "

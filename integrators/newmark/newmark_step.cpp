@@ -205,20 +205,36 @@ bool NewmarkStep::factorize(std::string& why) {
   SparseMatrix& S = sys_.scratch_matrix();
   build_effective(S);
   const double h = h_;
+  if (definite_again_) {
+    // LDL^T is simplicial, column by column; the supernodal LL^T is several times faster on a
+    // sheet. Indefinite moments (a snap, deep contact) pass, so the solver goes back to it.
+    definite_again_ = false;
+    sys_.solver().set_kind(Factorization::Cholesky);
+    if (++cholesky_returns_ <= 3)
+      run_.log("newmark: effective tangent definite again; back to the Cholesky factorization" +
+               std::string(cholesky_returns_ == 3 ? " (further switches are counted at the end)" : ""));
+  }
   FactorResult f = sys_.factorize(S);
   ++run_.stats().factorizations;
   factor_valid_ = f.ok, factor_pattern_ = K.pattern_id, factor_h_ = h, factor_n_ = S.n;
   if (!f.ok && s_.indefinite_ldlt && sys_.solver().kind() == Factorization::Cholesky) {
     // Geometric stiffness (compression, non-equilibrium moments in the rotation chart) can
     // outweigh the inertia at large steps; Newton does not need a definite matrix. Continue
-    // with LDL^T for the rest of the run.
-    run_.log("newmark: effective tangent not positive definite (column " + std::to_string(f.failed_column) +
-             "); switching the solver to LDL^T");
+    // with LDL^T while the tangent stays indefinite.
+    if (++ldlt_switches_ <= 3)
+      run_.log("newmark: effective tangent not positive definite (column " + std::to_string(f.failed_column) +
+               "); switching the solver to LDL^T" + (ldlt_switches_ == 3 ? " (further switches are counted at the end)" : ""));
     sys_.solver().set_kind(Factorization::LDLT);
     f = sys_.factorize(S);
     ++run_.stats().factorizations;
     factor_valid_ = f.ok;
   }
+  // No negative pivot: the tangent is positive definite (Sylvester), so the next factorization
+  // may be LL^T again. (Not now: this factor is the one the solves use. The static path waits
+  // for three in a row, as its arc-length predictor reads the inertia; here a failed attempt
+  // costs one partial factorization.)
+  if (f.ok && s_.indefinite_ldlt && sys_.solver().kind() == Factorization::LDLT && f.negative_pivots == 0)
+    definite_again_ = true;
   if (!f.ok) why = "effective tangent not positive definite (column " + std::to_string(f.failed_column) + "): " + f.message;
   return f.ok;
 }

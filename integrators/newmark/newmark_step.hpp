@@ -59,6 +59,10 @@ class NewmarkStep {
   void extend_pseudo_acceleration(const State& s);
   // The kept factorization is no longer the effective tangent's (another matrix was factorized).
   void forget_factorization() { factor_valid_ = false; }
+  // The kind of the next factorization is LDL^T (a checkpoint keeps it): after the switch to
+  // LDL^T and until a factorization finds the effective tangent definite again.
+  bool next_factorization_ldlt() const { return sys_.solver().kind() == Factorization::LDLT && !definite_again_; }
+  int ldlt_switches_ = 0, cholesky_returns_ = 0;  // counted for the run's last log line
 
  private:
   struct Rot {  // a 6-DOF node during the step
@@ -109,6 +113,7 @@ class NewmarkStep {
   double factor_h_ = 0.0;
   int factor_n_ = -1;            // its number of equations
   SparseMatrix effective_;       // newton: krylov: the effective tangent GMRES solves
+  bool definite_again_ = false;  // the last LDL^T factorization had no negative pivot
  public:
   long long krylov_iterations_ = 0;  // GMRES iterations (products with the effective tangent)
 };
