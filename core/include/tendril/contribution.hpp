@@ -24,7 +24,10 @@
 //                           to do here, since the committed history was never changed.
 //
 // save_history() returns the committed history (what a checkpoint stores); load_history()
-// replaces it. Both are exact (bit for bit).
+// replaces it. Both are exact (bit for bit). A contribution may keep with it how it reported the
+// accepted state (a contact law's lags of that step's beginning) and counters of work done; a
+// resumed run's first look at that state (StepContext::opens_step false) then reports it as the
+// uninterrupted run did, and a counter restored by a rejection does not go back.
 #include <cstdint>
 #include <optional>
 #include <string>
