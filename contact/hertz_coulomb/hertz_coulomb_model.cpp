@@ -581,10 +581,10 @@ void HertzCoulomb::load_history(const std::vector<double>& h) {
     restore_reported_ = false;
     return;
   }
+  constexpr int per_contact = 3 + contact_law::history_values + 3;  // key, anchor, relative position
+  const std::size_t n = contact_law::history_count(h, 2, per_contact, "hertz_coulomb");
   dissipated_friction_ = h[0];
   dissipated_damping_ = h[1];
-  const std::size_t n = std::size_t(h[2]);
-  constexpr int per_contact = 3 + contact_law::history_values + 3;  // key, anchor, relative position
   for (std::size_t k = 0, o = 3; k < n; ++k, o += per_contact) {
     Committed c;
     c.history = contact_law::read_history(h.data() + o + 3);
@@ -601,18 +601,17 @@ void HertzCoulomb::load_history(const std::vector<double>& h) {
   std::size_t o = end + 3;
   if (h.size() < o + 6) return;  // a checkpoint written before the reporting lags
   // A counter of work done: a resumed run continues it, a rejected step's restore keeps its trials.
-  friction_evaluations_ = std::max(friction_evaluations_, std::uint64_t(h[o]));
-  restored_searches_ = {std::uint64_t(h[o + 1]), std::uint64_t(h[o + 2]), std::uint64_t(h[o + 3])};
+  friction_evaluations_ = std::max(friction_evaluations_, contact_law::history_counter(h[o]));
+  restored_searches_ = {contact_law::history_counter(h[o + 1]), contact_law::history_counter(h[o + 2]),
+                        contact_law::history_counter(h[o + 3])};
   reported_skin_ = h[o + 4];
-  const std::size_t reported = std::size_t(h[o + 5]);
-  o += 6;
   constexpr std::size_t per_pair = 3 + lag_values + contact_law::history_values;
-  if (h.size() < o + reported * per_pair + 1) throw Error("hertz_coulomb: the checkpoint's contact history is cut short");
+  const std::size_t reported = contact_law::history_count(h, o + 5, per_pair, "hertz_coulomb");
+  o += 6;
   for (std::size_t k = 0; k < reported; ++k, o += per_pair)
     reported_.push_back({{int(h[o]), int(h[o + 1]), int(h[o + 2])}, read_lag(h.data() + o + 3),
                          contact_law::read_history(h.data() + o + 3 + lag_values)});
-  const std::size_t q = std::size_t(h[o++]);
-  if (h.size() < o + q) throw Error("hertz_coulomb: the checkpoint's contact history is cut short");
+  const std::size_t q = contact_law::history_count(h, o++, 1, "hertz_coulomb");
   reported_q_begin_.assign(h.begin() + std::ptrdiff_t(o), h.begin() + std::ptrdiff_t(o + q));
   restore_reported_ = true;
 }

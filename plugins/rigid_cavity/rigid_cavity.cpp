@@ -184,7 +184,7 @@ void RigidCavity::begin_step(const StateView& s, const StepContext& ctx) {
   uncounted_ = false;
   if (restore_reported_ && !ctx.opens_step) {
     for (const ReportedPoint& r : reported_) {
-      if (r.group >= groups_.size()) continue;
+      if (r.group < 0 || r.group >= groups_.size()) continue;  // not this model's point
       lag_[r.group] = r.lag;
       history_[r.group] = r.history;
       if (q_begin_.size() >= 4 * std::size_t(r.group + 1)) std::copy(r.q_begin.begin(), r.q_begin.end(), q_begin_.begin() + 4 * r.group);
@@ -293,20 +293,19 @@ void RigidCavity::load_history(const std::vector<double>& h) {
     restore_reported_ = false;
     return;
   }
+  const std::size_t n = contact_law::history_count(h, 2, 1 + contact_law::history_values, "rigid_cavity");
   dissipated_friction_ = h[0];
   dissipated_damping_ = h[1];
-  const std::size_t n = std::size_t(h[2]);
   std::size_t o = 3;
   for (std::size_t k = 0; k < n; ++k, o += 1 + contact_law::history_values)
     committed_[int(h[o])] = contact_law::read_history(h.data() + o + 1);
   reported_.clear();
   if (h.size() < o + 2) return;  // a checkpoint written before the reporting lags
   // A counter of work done: a resumed run continues it, a rejected step's restore keeps its trials.
-  friction_evaluations_ = std::max(friction_evaluations_, std::uint64_t(h[o]));
-  const std::size_t reported = std::size_t(h[o + 1]);
-  o += 2;
+  friction_evaluations_ = std::max(friction_evaluations_, contact_law::history_counter(h[o]));
   constexpr std::size_t per_point = 1 + contact_law::lag_values + contact_law::history_values + 4;
-  if (h.size() < o + reported * per_point) throw Error("rigid_cavity: the checkpoint's contact history is cut short");
+  const std::size_t reported = contact_law::history_count(h, o + 1, per_point, "rigid_cavity");
+  o += 2;
   for (std::size_t k = 0; k < reported; ++k, o += per_point) {
     ReportedPoint r{int(h[o]), contact_law::read_lag(h.data() + o + 1),
                     contact_law::read_history(h.data() + o + 1 + contact_law::lag_values), {}};

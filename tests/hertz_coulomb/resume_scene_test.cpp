@@ -84,3 +84,37 @@ TEST(HertzCoulombScene, ResumedFrictionalRunContinuesToTheBit) {
 }
 
 }  // namespace
+
+namespace {
+
+// A checkpoint's contact history that was cut short or hand-edited into nonsense is an error
+// that says so, not a read past its end.
+void expect_refused(tendril::ContactModel& contact, std::vector<double> h) {
+  try {
+    contact.load_history(h);
+    ADD_FAILURE() << "a malformed history of " << h.size() << " numbers was accepted";
+  } catch (const tendril::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("cut short or malformed"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+
+TEST(HertzCoulombScene, AMalformedCheckpointHistoryIsAnErrorNotACrash) {
+  Scene a(scene(""));
+  a.run(dir("malformed"), 17);
+  tendril::ContactModel& contact = *a.scene->model.interactions()[0].model;
+  const std::vector<double> h = contact.save_history();
+  ASSERT_GT(h[2], 0.0);  // it holds committed contacts
+  contact.load_history(h);  // as saved: fine
+  EXPECT_EQ(contact.save_history(), h);
+  for (double bad : {-1.0, 0.5, 1e30, double(NAN)}) {
+    std::vector<double> edited = h;
+    edited[2] = bad;
+    expect_refused(contact, edited);
+  }
+  expect_refused(contact, std::vector<double>(h.begin(), h.begin() + 5));  // cut inside the contacts
+  expect_refused(contact, {0.0, 0.0});                                     // no count at all
+  // One number short at the end (the reported sections' orientations, or their count).
+  expect_refused(contact, std::vector<double>(h.begin(), h.end() - 1));
+}

@@ -1,6 +1,9 @@
 #include "contact_law/friction.hpp"
 
 #include <cmath>
+#include <string>
+
+#include <tendril/error.hpp>
 
 namespace tendril::contact_law {
 namespace {
@@ -51,6 +54,19 @@ void append_history(const FrictionHistory& h, std::vector<double>& out) {
 }
 
 FrictionHistory read_history(const double* v) { return {Vec3(v[0], v[1], v[2]), v[3] != 0}; }
+
+std::size_t history_count(const std::vector<double>& h, std::size_t at, std::size_t per_item, const char* who) {
+  const double n = at < h.size() ? h[at] : -1.0;
+  const std::size_t room = at < h.size() ? h.size() - at - 1 : 0;
+  if (!(n >= 0 && n == std::floor(n)) || (per_item > 0 && n > double(room / per_item)))
+    throw Error(std::string(who) + ": the checkpoint's contact history is cut short or malformed (a count of " +
+                std::to_string(n) + " at entry " + std::to_string(at) + ")");
+  return std::size_t(n);
+}
+
+std::uint64_t history_counter(double value) {
+  return value >= 0 && value < 1.8e19 && value == std::floor(value) ? std::uint64_t(value) : 0;
+}
 
 FrictionResult friction_lagged(const FrictionCoefficients& mu, const FrictionLag& lag, const FrictionHistory& old,
                                const Vec3& x) {

@@ -15,6 +15,7 @@
 // derives from a potential in x (1/2 k_t |u|^2 in stick, mu_d F_n |u| in slip) and its tangent
 // df/dx is symmetric. Exact: n = x/|x| and F_n = F_n(|x|) follow the current state; the tangent is
 // then not symmetric.
+#include <cstdint>
 #include <functional>
 #include <vector>
 
@@ -45,6 +46,11 @@ inline FrictionHistory new_contact(const Vec3& x) { return {x, false}; }
 inline constexpr int history_values = 4;
 void append_history(const FrictionHistory& h, std::vector<double>& out);
 FrictionHistory read_history(const double* values);  // history_values numbers
+// The count stored at h[at] of items of per_item numbers that follow it: checked to be a whole
+// number >= 0 whose items fit in h, else an Error naming `who` (a hand-edited or cut checkpoint).
+std::size_t history_count(const std::vector<double>& h, std::size_t at, std::size_t per_item, const char* who);
+// A counter of work (evaluations, searches) as stored: 0 unless a whole number >= 0.
+std::uint64_t history_counter(double value);
 
 // Fixed at the beginning of a step.
 struct FrictionLag {
