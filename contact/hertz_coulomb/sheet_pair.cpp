@@ -54,7 +54,7 @@ ClosestPair sheet_sample_on_b(const SheetSample& s, const Vec3* x) {
 
 DeepBarrier sheet_crossing_guard(double offset, double h_min) {
   // delta_0 = offset - h_min / 10; start is delta_0 over min(r, h) (deep_barrier.hpp).
-  return make_deep_barrier(offset, h_min, (offset - 0.1 * h_min) / h_min, 1.0);
+  return make_deep_barrier(offset, h_min, (offset - 0.1 * h_min) / h_min, guard_strength);
 }
 
 }  // namespace tendril::hertz_coulomb

@@ -27,8 +27,14 @@
 // edge, pierced the other's face (26 degrees apart, every sample at 0.15 mm or more), and the run
 // stopped the same way. So a crossing guard is added: the deep barrier's law on the
 // triangle–triangle distance, acting only where the middle surfaces come within a tenth of the
-// thinner sheet's thickness (strength 1). It keeps the old law's kink there, but only
+// thinner sheet's thickness. It keeps the old law's kink there, but only
 // there, in a pair about to cross, which with the samples alone ends the run.
+// Its strength is guard_strength (deep_barrier.hpp: half way in, that many times Hertz's force
+// there). It is a non-penetration barrier, not a material law, and Hertz's constant of a soft
+// thin sheet is small: at strength 1 the ring of Fig. 5 at sigma = 30, gamma = 1e4, eps = 100
+// (level 3) pressed two facing triangles of its folded sheet (h = 0.15 mm, a 2 mm triangle's edge
+// on the other's face) to 1e-10 m apart at l = 1.46, where every step was refused; at 100 the
+// same run reaches l = 4 (repro/README.md, phase_diagram).
 #include <array>
 
 #include "closest_pair.hpp"
@@ -45,6 +51,7 @@ struct SheetSample {
 // Seven points of degree 3: the vertices, the edges' midpoints and the centroid, weights summing
 // to 1 (a triangle's edge and vertices are sampled, see above).
 inline constexpr int sheet_rule_points = 7;
+inline constexpr double guard_strength = 100.0;
 const std::array<SheetSample, sheet_rule_points>& sheet_rule();
 
 // Sample s of triangle a (x0 x1 x2) against triangle b (x3 x4 x5), and of b against a, both in
