@@ -115,7 +115,11 @@ Resumed resume_from_checkpoint(const std::string& path, const std::string& integ
   const Checkpoint cp = read_checkpoint(path, sys.model());
   if (cp.integrator != integrator)
     throw Error("resume_from " + path + ": written by the '" + cp.integrator + "' integrator, not " + integrator);
-  sys.restore(cp.state);
+  try {
+    sys.restore(cp.state);  // the contributions read their histories (and may refuse them)
+  } catch (const Error& e) {
+    throw Error("resume_from " + path + ": " + e.what());
+  }
   auto get = [&](const char* k, bool required = true) {
     auto it = cp.scalars.find(k);
     if (it == cp.scalars.end()) {

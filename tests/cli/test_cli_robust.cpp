@@ -368,6 +368,40 @@ TEST_F(Robust, ARingInASheetResumedWithFrictionContinuesToTheBit) {
                                   });
 }
 
+// A checkpoint whose contact history was edited into nonsense (a count of 1e30 committed
+// contacts) is refused with the checkpoint's path and the plugin's reason, not read past its end.
+TEST_F(Robust, AnEditedContactHistoryInACheckpointIsRefusedWithItsPath) {
+  const std::string scene = TENDRIL_SOURCE_DIR "/scenes/paper/ring_in_rigid_sphere_contact.yaml";
+  const std::string settings = " --quiet --set resolution=128 --set l_end=2.5 --set integrator.newton=full";
+  const fs::path out = dir_ / "cut";
+  Result r = tendril("run '" + scene + "' --out '" + out.string() + "'" + settings + " --set integrator.max_steps=285");
+  ASSERT_EQ(r.status, 4) << r.output;
+  // The histories follow the contributions' order (the body, rigid_cavity, hertz_coulomb): the
+  // last is hertz_coulomb's, "history <count> <dissipated friction> <dissipated damping> <contacts> ...".
+  std::istringstream in(read(out / "checkpoint.txt"));
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  int last = -1;
+  for (int i = 0; i < int(lines.size()); ++i)
+    if (lines[i].rfind("history ", 0) == 0) last = i;
+  ASSERT_GE(last, 0);
+  std::istringstream fields(lines[last]);
+  std::string key, count, a, b, contacts, rest;
+  ASSERT_TRUE(fields >> key >> count >> a >> b >> contacts);
+  ASSERT_GT(std::stod(contacts), 0);  // it holds committed contacts
+  std::getline(fields, rest);
+  lines[last] = key + " " + count + " " + a + " " + b + " 1e30" + rest;
+  std::string text;
+  for (const auto& line : lines) text += line + "\n";
+  const fs::path bad = dir_ / "edited_checkpoint.txt";
+  std::ofstream(bad) << text;
+  r = tendril("run '" + scene + "' --out '" + (dir_ / "resumed").string() + "'" + settings +
+              " --set integrator.resume_from='" + bad.string() + "'");
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_TRUE(contains(r.output, "resume_from " + bad.string() + ": hertz_coulomb: the checkpoint's contact history is cut "
+                                 "short or malformed (a count of 1e+30 at entry 2)")) << r.output;
+}
+
 // --- leftovers of killed runs, write errors that say why ---
 TEST_F(Robust, StaleTemporariesGoAndWriteErrorsNameTheFileAndTheReason) {
   const fs::path out = dir_ / "out";

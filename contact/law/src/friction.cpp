@@ -4,6 +4,7 @@
 #include <string>
 
 #include <tendril/error.hpp>
+#include <tendril/format.hpp>
 
 namespace tendril::contact_law {
 namespace {
@@ -60,7 +61,7 @@ std::size_t history_count(const std::vector<double>& h, std::size_t at, std::siz
   const std::size_t room = at < h.size() ? h.size() - at - 1 : 0;
   if (!(n >= 0 && n == std::floor(n)) || (per_item > 0 && n > double(room / per_item)))
     throw Error(std::string(who) + ": the checkpoint's contact history is cut short or malformed (a count of " +
-                std::to_string(n) + " at entry " + std::to_string(at) + ")");
+                format_number(n) + " at entry " + std::to_string(at) + ")");
   return std::size_t(n);
 }
 
