@@ -565,7 +565,8 @@ void HertzCoulomb::restore_reported(std::vector<Candidate>& candidates) {
     c.lag = it->second->lag;
     c.history = it->second->history;
   }
-  if (!reported_q_begin_.empty()) q_begin_ = reported_q_begin_;
+  // (Only a full set: sections_at reads it by node.)
+  if (!reported_q_begin_.empty() && reported_q_begin_.size() == q_begin_.size()) q_begin_ = reported_q_begin_;
   search_->restore_type_searches(restored_searches_);
   uncounted_ = true;  // until the next step begins
 }
