@@ -99,6 +99,14 @@ bodies:
 interactions:
 )";
   r.add_sample("hertz_coulomb", {"sheet_crest_on_sheet", crest + "  - {type: hertz_coulomb, material: {E: [1.0e6]}}\n", 1e-3});
+  // The crest's middle surface 1 mm (h / 20) under the flat sheet's: within the crossing guard's
+  // reach (h / 10, crossing_guard.hpp): some ten vertex–face and edge–edge terms act. (None is
+  // faded out for parallel edges here; the unit tests cover those.)
+  std::string crest_at_guard = crest;
+  crest_at_guard.replace(crest_at_guard.find("0.514468]"), 9, "0.498468]");
+  r.add_sample("hertz_coulomb", {"sheet_crest_at_crossing_guard",
+                                 crest_at_guard + "  - {type: hertz_coulomb, material: {E: [1.0e6]}, admissibility: {check: false}}\n",
+                                 1e-3});
   r.add_sample("hertz_coulomb", {"sheet_crest_on_sheet_friction",
                                  crest + "  - {type: hertz_coulomb, material: {E: [1.0e6]}, friction: {mu_s: 0.5}}\n", 1e-3,
                                  false});

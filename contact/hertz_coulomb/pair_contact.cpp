@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "capsule_line.hpp"
+#include "crossing_guard.hpp"
 #include "distance_derivatives.hpp"
 #include "point_triangle.hpp"
 #include "primitive_distance.hpp"
@@ -318,23 +319,21 @@ void evaluate_sheet_pair(const PairLaw& law, const Vec3* x, const Vec3* v, PairR
     deepest = std::max(deepest, law.offset - p.distance);
     part.add(p, share * law.k, ql, x, v, v ? &vel : nullptr, n);
   });
-  // The crossing guard (sheet_pair.hpp): a barrier on the closest pair of the two triangles
-  // where their middle surfaces come within a tenth of the thinner sheet's thickness.
+  // The crossing guard (sheet_pair.hpp, crossing_guard.hpp): barriers on the two triangles'
+  // vertex–face and edge–edge distances where they come within a tenth of the thinner
+  // sheet's thickness.
   if (law.barrier.reach > 0) {
     const DeepBarrier guard = sheet_crossing_guard(law.offset, std::min(law.size_a, law.size_b));
     if (distance_lower_bound(PairType::sheet_sheet, x) < guard.reach) {
-      const ClosestPair pair = closest(PairType::sheet_sheet, x);
-      const double delta = law.offset - pair.distance;
-      const HertzResponse b = deep_barrier(guard, law.k, law.offset, delta);
-      if (pair.distance > 0 && b.force > 0) {
-        const DistanceDerivatives d = distance_derivatives(pair, x);
+      const GuardResult g = crossing_guard(guard, law.k, law.offset, x);
+      if (g.active) {
         part.active = true;
-        part.energy += b.energy;
-        part.normal_force += b.force;
-        part.force += b.force * d.gradient;
-        part.elastic_force += b.force * d.gradient;
-        part.stiffness += b.stiffness * d.gradient * d.gradient.transpose() - b.force * d.hessian;
-        deepest = std::max(deepest, delta);
+        part.energy += g.energy;
+        part.normal_force += g.normal_force;
+        part.force += g.force;
+        part.elastic_force += g.force;
+        part.stiffness += g.stiffness;
+        deepest = std::max(deepest, g.deepest);
       }
     }
   }

@@ -25,10 +25,10 @@
 // samples stop an edge dipping through a face. What is left is an edge passing through the other
 // triangle near its edge: at t = 1.0920 s an edge of one triangle, its end beyond the other's
 // edge, pierced the other's face (26 degrees apart, every sample at 0.15 mm or more), and the run
-// stopped the same way. So a crossing guard is added: the deep barrier's law on the
-// triangle–triangle distance, acting only where the middle surfaces come within a tenth of the
-// thinner sheet's thickness. It keeps the old law's kink there, but only
-// there, in a pair about to cross, which with the samples alone ends the run.
+// stopped the same way. So a crossing guard is added: the deep barrier's law on each of the
+// two triangles' vertex–face and edge–edge distances, acting only where they come within a tenth
+// of the thinner sheet's thickness (crossing_guard.hpp; it was the law on their minimum, the
+// triangle–triangle distance, whose kink made Newton cycle once the guard was strong).
 // Its strength is guard_strength (deep_barrier.hpp: half way in, that many times Hertz's force
 // there). It is a non-penetration barrier, not a material law, and Hertz's constant of a soft
 // thin sheet is small: at strength 1 the ring of Fig. 5 at sigma = 30, gamma = 1e4, eps = 100

@@ -4,6 +4,7 @@ tendril_add_test(test_hertz_coulomb
   SOURCES segment_distance_test.cpp point_triangle_test.cpp distance_derivatives_test.cpp
           hertz_test.cpp kelvin_voigt_test.cpp friction_test.cpp pair_contact_test.cpp bvh_test.cpp candidate_search_test.cpp contact_area_test.cpp ccd_test.cpp step_admissibility_test.cpp
           segment_remap_test.cpp capsule_line_test.cpp capsule_pair_test.cpp sheet_pair_test.cpp deep_barrier_test.cpp
+          crossing_guard_test.cpp
   LIBRARIES hertz_coulomb_impl Eigen3::Eigen)
 
 # The plugin in scene runs (loads the plugins from the build tree).
