@@ -325,7 +325,9 @@ void HertzCoulomb::begin_step(const StateView& s, const StepContext& ctx) {
   const std::vector<Vec3> x = vertex_positions(s.x);
   const std::vector<Vec3> vel = vertex_velocities(s);
   // (A resumed run's look at its first state uses that state's step's skin, which it reports.)
-  search_->set_skin(restore_reported_ && !ctx.opens_step && reported_skin_ > 0 ? reported_skin_ : std::max(skin_now_, retry_skin_));
+  double skin = std::max(skin_now_, retry_skin_);
+  if (ctx.dt > 0) skin = std::max(skin, std::min(skin_motion_factor * step_speed_ * ctx.dt, skin_cap()));
+  search_->set_skin(restore_reported_ && !ctx.opens_step && reported_skin_ > 0 ? reported_skin_ : skin);
   // A swept search: how far each vertex went in the trial that left the skin.
   std::vector<double> swept;
   if (ctx.sweep_to) {
@@ -526,6 +528,7 @@ void HertzCoulomb::accept_step(const StateView& s) {
   for (std::size_t v = 0; v < x.size() && v < x_begin_.size(); ++v)
     step_motion_ = std::max(step_motion_, (x[v] - x_begin_[v]).cwiseAbs().maxCoeff());
   skin_now_ = std::clamp(std::max(skin_motion_factor * step_motion_, skin_decay * skin_now_), base_skin_, skin_cap());
+  step_speed_ = s.dt > 0 ? step_motion_ / s.dt : 0.0;
   retry_skin_ = 0;
   dissipated_friction_ += friction;
   dissipated_damping_ += 0.5 * (damping_power_ + damping_power) * s.dt;
@@ -553,6 +556,7 @@ std::vector<double> HertzCoulomb::save_history() const {
   }
   h.push_back(double(reported_q_begin_.size()));
   h.insert(h.end(), reported_q_begin_.begin(), reported_q_begin_.end());
+  h.push_back(step_speed_);
   return h;
 }
 
@@ -576,6 +580,7 @@ void HertzCoulomb::load_history(const std::vector<double>& h) {
   if (h.empty()) {
     dissipated_friction_ = dissipated_damping_ = damping_power_ = 0;
     skin_now_ = base_skin_;
+    step_speed_ = 0;
     history_segments_ = int(geometry_.segments().size());
     reported_.clear();
     reported_q_begin_.clear();
@@ -599,6 +604,7 @@ void HertzCoulomb::load_history(const std::vector<double>& h) {
   skin_now_ = h.size() > end + 2 ? h[end + 2] : base_skin_;
   reported_.clear();
   reported_q_begin_.clear();
+  step_speed_ = 0;
   std::size_t o = end + 3;
   if (h.size() < o + 6) return;  // a checkpoint written before the reporting lags
   // A counter of work done: a resumed run continues it, a rejected step's restore keeps its trials.
@@ -614,6 +620,8 @@ void HertzCoulomb::load_history(const std::vector<double>& h) {
                          contact_law::read_history(h.data() + o + 3 + lag_values)});
   const std::size_t q = contact_law::history_count(h, o++, 1, "hertz_coulomb");
   reported_q_begin_.assign(h.begin() + std::ptrdiff_t(o), h.begin() + std::ptrdiff_t(o + q));
+  o += q;
+  step_speed_ = h.size() > o ? h[o] : 0.0;  // absent in checkpoints written before it
   restore_reported_ = true;
 }
 

@@ -108,11 +108,16 @@ class HertzCoulomb final : public ContactModel {
   // the step's largest vertex displacement (per coordinate), decaying towards the base skin by
   // skin_decay per step when the motion slows, never above skin_max. A snap (fast motion for
   // many steps) then does not leave the skin at every step and redo it with a swept search.
+  // When the integrator tells the step's size (StepContext::dt), the skin also covers the
+  // last step's speed over it: a step twice as long as the last (the controller's largest
+  // growth) moved twice as far, which the factor 4 alone covered with no room for speed-up
+  // (Fig. 5's eps = 100, gamma = 1e4 run redid 1160 of its 5043 steps).
   double base_skin_ = 0, skin_max_ = -1, skin_now_ = -1;  // skin_max_ < 0: skin_max_factor x base
   static constexpr double skin_motion_factor = 4.0, skin_decay = 0.8, skin_max_factor = 8.0;
   double skin_cap() const { return skin_max_ >= 0 ? skin_max_ : skin_max_factor * base_skin_; }
   double retry_skin_ = 0;       // from a swept search, for the step's retries (not history)
   double step_motion_ = 0;      // the last accepted step's largest vertex displacement
+  double step_speed_ = 0;       // that over the step's dt (history: a resumed run sizes as this one)
   std::vector<Vec3> x_begin_;   // the vertices at the step's beginning
   int exclusion_rings_ = 1;
   int history_segments_ = 0;  // capsules of the layout committed_'s keys refer to

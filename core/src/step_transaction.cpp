@@ -4,7 +4,7 @@
 
 namespace tendril {
 
-StepTransaction::StepTransaction(Run& run) : run_(run) { run_.system().begin_step(); }
+StepTransaction::StepTransaction(Run& run, double dt) : run_(run) { run_.system().begin_step(dt); }
 
 StepTransaction::~StepTransaction() {
   if (open_ && run_.system().in_step()) run_.system().reject_step();

@@ -294,6 +294,7 @@ void System::search(const double* sweep_to, bool opens_step) {
     ctx.t0 = model_.state().t;
     ctx.sweep_to = sweep_to;
     ctx.opens_step = opens_step;
+    ctx.dt = opens_step ? step_dt_ : 0.0;
     const StateView v = model_.view();
     for (auto* c : model_.contributions()) c->begin_step(v, ctx);
     ++searches_;
@@ -532,8 +533,9 @@ void System::restore(const State& s) {
   searched_ = false;
 }
 
-void System::begin_step() {
+void System::begin_step(double dt) {
   if (in_step_) throw Error("begin_step: the previous step was neither accepted nor rejected");
+  step_dt_ = dt;
   start_ = save();
   search(nullptr, true);
   in_step_ = true;

@@ -329,7 +329,7 @@ void ExplicitIntegrator::run(Run& run) {
                   format_number(model.state().t) + " (t + dt == t in double precision) after " + std::to_string(accepted) +
                   " steps; the stable step is too small for this time span");
     const std::vector<double> f0 = sys.external_force(), d0 = ex.damping_force(damping);
-    StepTransaction transaction(run);
+    StepTransaction transaction(run, h_try);
     std::vector<double> dq = ex.step(h_try, damping, false);
     while (transaction.restart_if_outside_skin()) dq = ex.step(h_try, damping, false);
     if (transaction.failed()) throw Error("explicit: the step at t = " + format_number(model.state().t) + " kept leaving the contact search's skin");

@@ -114,7 +114,7 @@ void NewmarkIntegrator::run(Run& run) {
     // accelerations du / (beta h^2) are dominated by the round-off of the positions.
     const double remaining = c.t_end - model.state().t;
     const double h_try = remaining <= 1.1 * h ? remaining : h;
-    StepTransaction transaction(run);
+    StepTransaction transaction(run, h_try);
     StepResult r;
     do r = stepper.solve(sys.step_start(), h_try);
     while (r.converged && transaction.restart_if_outside_skin());

@@ -115,15 +115,19 @@ TEST(HertzCoulombScene, AMalformedCheckpointHistoryIsAnErrorNotACrash) {
   }
   expect_refused(contact, std::vector<double>(h.begin(), h.begin() + 5));  // cut inside the contacts
   expect_refused(contact, {0.0, 0.0});                                     // no count at all
-  // One number short at the end (the reported sections' orientations, or their count).
-  expect_refused(contact, std::vector<double>(h.begin(), h.end() - 1));
+  // The last number is the last step's speed (the skin's size), optional as in checkpoints
+  // written before it; one number short of it (the reported sections' orientations).
+  EXPECT_GT(h.back(), 0.0);
+  contact.load_history(std::vector<double>(h.begin(), h.end() - 1));
+  expect_refused(contact, std::vector<double>(h.begin(), h.end() - 2));
   // A well-formed but short set of orientations (one node's of all) is not taken for all nodes:
   // the resumed run's first look at its state then reads no orientation past the set's end.
-  const std::size_t q = 4 * std::size_t(a.scene->model.num_nodes()), at = h.size() - q - 1;
+  const std::size_t q = 4 * std::size_t(a.scene->model.num_nodes()), at = h.size() - q - 2;
   ASSERT_EQ(h[at], double(q));
   std::vector<double> short_set(h.begin(), h.begin() + std::ptrdiff_t(at));
   short_set.push_back(4);
   short_set.insert(short_set.end(), h.begin() + std::ptrdiff_t(at + 1), h.begin() + std::ptrdiff_t(at + 5));
+  short_set.push_back(h.back());
   contact.load_history(short_set);
   tendril::StepContext look;
   look.opens_step = false;

@@ -62,6 +62,9 @@ struct StepContext {
   // the state after a remesh. A contribution that saved how it reported its last accepted
   // state (its lags) may report it so then; a step, also a rejected step's retry, starts afresh.
   bool opens_step = true;
+  // The step's size, when the integrator knows it (a time step; 0 for a static load step or a
+  // look outside a step): e.g. a contact search sizing its skin for the motion to come.
+  double dt = 0.0;
 };
 
 class Contribution {

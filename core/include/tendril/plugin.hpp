@@ -16,7 +16,7 @@
 #include "tendril/registry.hpp"
 
 // Bump whenever a header under tendril/ changes a class layout or a virtual function.
-#define TENDRIL_PLUGIN_ABI_VERSION 6u
+#define TENDRIL_PLUGIN_ABI_VERSION 7u
 
 #define TENDRIL_STRINGIFY_(x) #x
 #define TENDRIL_STRINGIFY(x) TENDRIL_STRINGIFY_(x)

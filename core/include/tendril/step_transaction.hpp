@@ -1,7 +1,7 @@
 #pragma once
 // One step of an integrator as a transaction on the System (system.hpp, contribution.hpp):
 //
-//   StepTransaction step(run);                       // begin_step: search, pattern fixed
+//   StepTransaction step(run, dt);                   // begin_step: search, pattern fixed
 //   Result r;
 //   do r = solve(); while (r.converged && step.restart_if_outside_skin());
 //   if (r.converged) if (auto why = step.inadmissible()) ok = false;   // refuse, retry smaller
@@ -18,7 +18,8 @@ namespace tendril {
 
 class StepTransaction {
  public:
-  explicit StepTransaction(Run& run);
+  // dt: the step's size when the integrator knows it (a time step), 0 for a load step.
+  explicit StepTransaction(Run& run, double dt = 0.0);
   ~StepTransaction();
   StepTransaction(const StepTransaction&) = delete;
   StepTransaction& operator=(const StepTransaction&) = delete;

@@ -67,7 +67,8 @@ class System {
   // Starts a step at the current, committed state: keeps a copy of it (state and committed
   // histories), runs every contribution's begin_step (candidate search, lagged data) and fixes
   // the matrix pattern for the step (rebuilt here, and only here, when a topology changed).
-  void begin_step();
+  // dt: the step's size when the integrator knows it (StepContext::dt), else 0.
+  void begin_step(double dt = 0.0);
   bool in_step() const { return in_step_; }
   // The committed state the step started from (valid inside a step).
   const State& step_start() const { return start_; }
@@ -123,6 +124,7 @@ class System {
   void update_slaves();  // tie slaves' positions from their masters
   void equation_terms(int dof, std::vector<std::pair<int, double>>& out) const;
   void search(const double* sweep_to, bool opens_step);  // contributions' begin_step, then the pattern
+  double step_dt_ = 0.0;  // the open step's size (begin_step), for a redone step's search too
   bool pattern_stale() const;
 
   Model& model_;
