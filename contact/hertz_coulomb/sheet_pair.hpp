@@ -34,7 +34,8 @@
 // thin sheet is small: at strength 1 the ring of Fig. 5 at sigma = 30, gamma = 1e4, eps = 100
 // (level 3) pressed two facing triangles of its folded sheet (h = 0.15 mm, a 2 mm triangle's edge
 // on the other's face) to 1e-10 m apart at l = 1.46, where every step was refused; at 100 the
-// same run reaches l = 4 (repro/README.md, phase_diagram).
+// same run reaches l = 4 (repro/README.md, phase_diagram). What a strength holds against the
+// loads: contact/hertz_coulomb/README.md.
 #include <array>
 
 #include "closest_pair.hpp"

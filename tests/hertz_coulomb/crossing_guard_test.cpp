@@ -96,6 +96,14 @@ TEST(CrossingGuard, ASingleActingTermIsTheDeepBarrier) {
   const double delta_half = law.offset - 0.5 * guard.reach;
   EXPECT_NEAR(hc::deep_barrier(guard, law.k, law.offset, delta_half).force,
               hc::guard_strength * law.k * std::pow(delta_half, 1.5), 1e-9 * law.k * std::pow(delta_half, 1.5));
+  // Pressed to a tenth of its reach (middle surfaces h/100 apart) a term holds 9.50 times the
+  // strength times k h^(3/2), at a hundredth 83.1 times (from E_b's closed form; README, the
+  // guard's strength).
+  const double F_H = law.k * std::pow(h, 1.5);
+  EXPECT_NEAR(hc::deep_barrier(guard, law.k, law.offset, law.offset - 0.1 * guard.reach).force / (hc::guard_strength * F_H),
+              9.50, 0.005);
+  EXPECT_NEAR(hc::deep_barrier(guard, law.k, law.offset, law.offset - 0.01 * guard.reach).force / (hc::guard_strength * F_H),
+              83.14, 0.05);
   // It pushes a's edge away from b's along their common normal (0, -sin, cos), a balanced pair.
   EXPECT_NEAR(g.force(2) + g.force(5), b.force * std::cos(alpha), 1e-9 * b.force);
   EXPECT_NEAR(g.force(1) + g.force(4), -b.force * std::sin(alpha), 1e-9 * b.force);
