@@ -111,7 +111,7 @@ class HertzCoulomb final : public ContactModel {
   // When the integrator tells the step's size (StepContext::dt), the skin also covers the
   // last step's speed over it: a step twice as long as the last (the controller's largest
   // growth) moved twice as far, which the factor 4 alone covered with no room for speed-up
-  // (Fig. 5's eps = 100, gamma = 1e4 run redid 1160 of its 5043 steps).
+  // (README: the redone steps it saves).
   double base_skin_ = 0, skin_max_ = -1, skin_now_ = -1;  // skin_max_ < 0: skin_max_factor x base
   static constexpr double skin_motion_factor = 4.0, skin_decay = 0.8, skin_max_factor = 8.0;
   double skin_cap() const { return skin_max_ >= 0 ? skin_max_ : skin_max_factor * base_skin_; }
