@@ -179,10 +179,11 @@ def interpolate(rows, x_key, y_key, x):
     return math.nan
 
 
-def grown_to(run_dir, l_end):
-    """The run reached l_end: the last observation's growth exp(lambda t), lambda = 1, and its l."""
+def grown_to(run_dir, l_end, lam=1.0):
+    """The run reached l_end: the last observation's growth exp(lam t) (lam: the scene's growth
+    rate lambda), and its l."""
     op = read_csv(os.path.join(run_dir, "order_parameters.csv"))
     last = op[-1] if op else {}
     # The length may fall short of the growth by the axial compression (2 % in a ring stuck to
     # the wall by friction); a ring that never buckled stays near l = 1.
-    return op, math.exp(number(last.get("time"))) >= 0.999 * l_end and number(last.get("l")) >= 0.9 * l_end
+    return op, math.exp(lam * number(last.get("time"))) >= 0.999 * l_end and number(last.get("l")) >= 0.9 * l_end

@@ -1,8 +1,8 @@
-"""The polar field of Supplementary Note 3: its fold cascade, and injection against uniform growth."""
+"""The polar field of Supplementary Note 3: its fold cascade, and injection against uniform growth (there and in the rigid sphere)."""
 import math
 import os
 
-from .common import crossing, number, print_table, read_csv
+from .common import crossing, grown_to, number, print_table, read_csv
 from .folds import bundle_bending, bundle_buckling, buckling_onset, winding_plateaus
 
 
@@ -112,4 +112,54 @@ def injection_vs_uniform(runner, size, out):
                 "the same morphology); tolerance: same n, contact and fold l 5 %%, U_b 3 %%" % (lam, l_end),
                 ["seed", "growth", "paper", "n", "strands", "first contact l", "fold l", "D", "U_b R_f/EI at the end",
                  "U_b l/(n^2 pi)", "wall", "same"], rows, os.path.join(out, "injection_vs_uniform.csv"))
+    ok &= injection_vs_uniform_in_sphere(runner, size, out)
+    return ok
+
+
+# Spiral: the classifier's threshold on the turning disorder (docs/order-parameters.md).
+SPIRAL_D = 0.2
+
+
+def injection_vs_uniform_in_sphere(runner, size, out):
+    """The same in the rigid frictionless sphere past first self-contact, the spiral phase: the
+    ring grown uniformly (ring_in_rigid_sphere_contact.yaml) and fed in at one node held as the
+    experiments' pipe holds it (ring_injection_in_rigid_sphere_contact.yaml), mu = 0, at the same
+    lambda. The same morphology: both spirals (D below the classifier's 0.2), first self-contact
+    within 1 % of each other, U_b at the end within 3 %; beside them the numbers the paper's
+    theory gives at this sigma (`tendril reference`: l* of the elastica on the sphere, eq. 2's
+    spiral), U_b within 8 % of eq. 2 as in bending_energy's quick size."""
+    quick = size == "quick"
+    sigma, l_end, lam = 20, 3.0, 10
+    settings = {"resolution": 64 if quick else 128, "l_end": l_end, "sigma": sigma, "mu": 0, "lambda": lam}
+    seeds = [1] if quick else [1, 2]
+    r = 0.0005
+    ref = runner.reference("--sigma", str(sigma), "--l", "%g:%g" % (l_end, l_end), "--points", "1")[0]
+    l_star_ref, eq2 = number(ref["l_star"]), number(ref["eq2"])
+    rel = lambda a, b: abs(a / b - 1) if math.isfinite(a) and math.isfinite(b) and b else math.inf
+    rows, ok = [], True
+    for seed in seeds:
+        measured = {}
+        for mode, scene in (("uniform", "paper/ring_in_rigid_sphere_contact.yaml"),
+                            ("injection", "paper/ring_injection_in_rigid_sphere_contact.yaml")):
+            run_dir, wall = runner.run("sphere_%s_seed%d" % (mode, seed), scene, dict(settings, seed=seed))
+            op, complete = grown_to(run_dir, l_end, lam)
+            last = op[-1] if op else {}
+            measured[mode] = {"contact": crossing(op, "l", "far_distance", 2 * r), "D": number(last.get("turning_disorder")),
+                              "ub": number(last.get("bending")), "l": number(last.get("l")),
+                              "theta": number(last.get("coil_inclination")), "complete": complete, "wall": wall}
+        u, i = measured["uniform"], measured["injection"]
+        spirals = all(m["complete"] and m["D"] < SPIRAL_D for m in (u, i))
+        good = (spirals and rel(i["contact"], u["contact"]) < 0.01 and rel(i["ub"], u["ub"]) < 0.03
+                and all(rel(m["ub"], eq2) < 0.08 for m in (u, i)))
+        ok &= good
+        for mode, m in (("uniform", u), ("injection", i)):
+            rows.append([seed, mode, "spiral" if m["D"] < SPIRAL_D else "not a spiral", "%.4f" % m["D"],
+                         "%.4f" % m["contact"], "%.4f" % l_star_ref, "%.3f" % m["ub"], "%.3f" % eq2,
+                         "%.3f" % m["theta"], "%.1f s%s" % (m["wall"], "" if m["complete"] else " (DID NOT REACH l_end)"),
+                         ("yes" if good else "NO") if mode == "injection" else ""])
+    print_table("growth by injection against uniform growth in the rigid frictionless sphere, sigma = %d, %d elements, "
+                "lambda = %g, to l = %g (paper: the same morphology, the spiral); tolerance: both D < %g, first contact "
+                "1 %%, U_b 3 %% of each other and 8 %% of eq. 2" % (sigma, settings["resolution"], lam, l_end, SPIRAL_D),
+                ["seed", "growth", "phase", "D", "first contact l", "elastica l*", "U_b R_f/EI at the end", "eq. 2",
+                 "theta", "wall", "same"], rows, os.path.join(out, "injection_vs_uniform_sphere.csv"))
     return ok

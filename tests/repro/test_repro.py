@@ -86,6 +86,19 @@ def injection_vs_uniform(tendril, tmp):
     for a, b in zip(u, i):
         check(abs(float(b["first contact l"]) / float(a["first contact l"]) - 1) < 0.05,
               "injection_vs_uniform: first contact %s against %s" % (b["first contact l"], a["first contact l"]))
+    # The rigid frictionless sphere: both ways of growing coil into the spiral, touching
+    # themselves first where the elastica on the sphere does and storing eq. 2's bending energy
+    # (both computed here from `tendril reference`, not read from the table).
+    sphere = read_table(os.path.join(out, "injection_vs_uniform_sphere.csv"))
+    check({r["growth"] for r in sphere} == {"uniform", "injection"}, "injection_vs_uniform: both growth modes in the sphere")
+    ref = subprocess.run([tendril, "reference", "--sigma", "20", "--l", "3:3", "--points", "1"], capture_output=True, text=True)
+    ref = list(csv.DictReader(ref.stdout.splitlines()))[0]
+    for r in sphere:
+        check(float(r["D"]) < 0.2, "injection_vs_uniform: sphere, %s: D = %s, not a spiral" % (r["growth"], r["D"]))
+        check(abs(float(r["first contact l"]) / float(ref["l_star"]) - 1) < 0.01,
+              "injection_vs_uniform: sphere, %s: first contact %s against the elastica's %s" % (r["growth"], r["first contact l"], ref["l_star"]))
+        check(abs(float(r["U_b R_f/EI at the end"]) / float(ref["eq2"]) - 1) < 0.08,
+              "injection_vs_uniform: sphere, %s: U_b %s against eq. 2's %s" % (r["growth"], r["U_b R_f/EI at the end"], ref["eq2"]))
 
 
 def run_case(tendril, tmp, case):
