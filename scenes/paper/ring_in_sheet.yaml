@@ -20,7 +20,9 @@ parameters:
   lambda: 1            # growth rate (1/s): l = exp(lambda t)
   seed: 1              # realization: seed of the random initial deflection
   resolution: 256      # elements of the filament
-  level: 4             # icosphere level of the sheet: 20 4^level triangles (paper: 5, 20480)
+  level: 4             # icosphere level of the sheet: 20 4^level triangles (paper: 5, 20480);
+                       # against level 5, U_b within 6e-4 and U_m 3.5 % off, at a quarter of
+                       # its cost (bench/price_list/README.md)
   # The paper's materials: 2r = 1 mm, E_f = 1 GPa, rho_f = rho_s = 1 g/cm^3, nu_f = nu_s = 1/3.
   r: 0.0005            # m
   E_f: 1.0e9           # Pa
@@ -61,6 +63,12 @@ interactions:
     material: {E: ["${E_f}", "${E_s}"], nu: ["${nu}"]}
     friction: {mu_s: "${mu}", mu_d: "${0.9 * mu}"}
     damping: {restitution: 0.5}            # Kelvin-Voigt
+    # Beyond 0.5 min(r, h) a step may deepen a contact by 0.25 min(r, h) (the interaction's
+    # default: 0.05). In the thin sheets of Fig. 5 (h = 0.15 mm at gamma = 1e4) the snap out of
+    # the plane presses the ring into the soft sheet, and 0.05 h per step held a level-4 run to
+    # steps of 1e-5 s: from the same checkpoint 0.25 went 8.2x as far in 15 minutes, refusing 59
+    # steps against 300 (scenes/paper/README.md). Tunnelling is still refused by the swept test.
+    admissibility: {max_deepening: 0.25}
 
 integrator:
   type: newmark

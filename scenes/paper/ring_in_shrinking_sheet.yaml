@@ -65,6 +65,12 @@ interactions:
     material: {E: ["${E_f}", "${E_s}"], nu: ["${nu}"]}
     friction: {mu_s: "${mu}", mu_d: "${0.9 * mu}"}
     damping: {restitution: 0.5}            # Kelvin-Voigt
+    # Beyond 0.5 min(r, h) a step may deepen a contact by 0.25 min(r, h) (the interaction's
+    # default: 0.05). In the thin sheets of Fig. 5 (h = 0.15 mm at gamma = 1e4) the snap out of
+    # the plane presses the ring into the soft sheet, and 0.05 h per step held a level-4 run to
+    # steps of 1e-5 s: from the same checkpoint 0.25 went 8.2x as far in 15 minutes, refusing 59
+    # steps against 300 (scenes/paper/README.md). Tunnelling is still refused by the swept test.
+    admissibility: {max_deepening: 0.25}
 
 integrator:
   type: newmark
