@@ -12,6 +12,7 @@ Exit status: 0 reproduced within the stated tolerance, 1 not reproduced or a run
 import argparse
 import os
 import shutil
+import signal
 import sys
 import tempfile
 import time
@@ -34,7 +35,7 @@ def find(env, installed, source, marker, what):
 sys.path.insert(0, find("TENDRIL_REPRO_MODULES", "repro", SOURCE_MODULES, os.path.join("tendril_repro", "__init__.py"),
                         "cases' modules"))
 from tendril_repro import CASES  # noqa: E402
-from tendril_repro.common import InputError, Runner  # noqa: E402
+from tendril_repro.common import InputError, Runner, install_stop_handlers  # noqa: E402
 
 
 def main(argv):
@@ -53,6 +54,7 @@ def main(argv):
         return 2
     out = args.out or tempfile.mkdtemp(prefix="tendril_repro_")
     os.makedirs(out, exist_ok=True)
+    install_stop_handlers()
     try:
         scenes = find("TENDRIL_SCENES", "scenes", SOURCE_SCENES, os.path.join("paper", "ring_in_rigid_sphere.yaml"),
                       "scenes (the scenes/ folder)")
@@ -69,11 +71,12 @@ def main(argv):
     except RuntimeError as e:
         print("tendril repro: " + str(e), file=sys.stderr)
         return 1
-    except KeyboardInterrupt:
+    except KeyboardInterrupt as e:
         # The runs stop after their current step and keep their checkpoints; a sweep's rerun
         # continues them (with --out).
-        print("tendril repro: %s interrupted" % args.case, file=sys.stderr)
-        return 130
+        signum = getattr(e, "signum", signal.SIGINT)
+        print("tendril repro: %s interrupted by %s" % (args.case, signal.Signals(signum).name), file=sys.stderr)
+        return 128 + signum
     finally:
         if not args.out:
             shutil.rmtree(out, ignore_errors=True)

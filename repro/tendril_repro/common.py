@@ -44,17 +44,41 @@ def number(text):
         return math.nan
 
 
+class Stopped(KeyboardInterrupt):
+    """SIGINT or SIGTERM arrived (install_stop_handlers): the running child gets the same signal."""
+
+    def __init__(self, signum):
+        super().__init__(signal.Signals(signum).name)
+        self.signum = signum
+
+
+def install_stop_handlers():
+    """SIGINT and SIGTERM raise Stopped. Set explicitly: a job started in the background
+    inherits SIGINT ignored, and a scheduler's SIGTERM would otherwise end this process at once,
+    leaving its `tendril run` or `tendril sweep` running without it."""
+    def stop(signum, frame):
+        raise Stopped(signum)
+    for s in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(s, stop)
+
+
 def run_to_end(cmd, capture=False):
-    """subprocess.run, except that on SIGINT (KeyboardInterrupt) the child gets SIGINT too and is
-    waited for -- subprocess.run would SIGKILL it, leaving a sweep's runs orphaned and a run
-    without the checkpoint it writes when stopped -- before the interrupt goes on."""
+    """subprocess.run, except that on SIGINT or SIGTERM (KeyboardInterrupt, Stopped) the child gets
+    the same signal and is waited for -- subprocess.run would SIGKILL it, leaving a sweep's runs
+    orphaned and a run without the checkpoint it writes when stopped -- before the interrupt goes
+    on."""
     p = subprocess.Popen(cmd, stdout=subprocess.PIPE if capture else None, stderr=subprocess.PIPE if capture else None,
                          text=True)
     try:
         out, err = p.communicate()
-    except KeyboardInterrupt:
-        p.send_signal(signal.SIGINT)
-        p.wait()
+    except KeyboardInterrupt as e:
+        p.send_signal(getattr(e, "signum", signal.SIGINT))
+        while True:
+            try:
+                p.wait()
+                break
+            except KeyboardInterrupt:  # a second signal while the child stops: keep waiting for it
+                continue
         raise
     return subprocess.CompletedProcess(cmd, p.returncode, out, err)
 

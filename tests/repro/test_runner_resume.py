@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """`tendril repro`'s runs continue where they stopped (repro/tendril_repro/common.py, Runner.run):
-a case's run interrupted by SIGINT stops after its step with a checkpoint; rerun with the same
+a case's run interrupted by SIGINT (or by SIGTERM, as a scheduler stops a job, with SIGINT
+ignored, as in a background job) stops after its step with a checkpoint; rerun with the same
 --out it resumes into its folder and ends with the uninterrupted run's energy.csv to the bit; a
 finished run is kept; an edited scene starts afresh. Through the CLI: the run is a real
 `tendril run` of a Newmark scene (a ring growing in a rigid sphere with contact, a few seconds).
@@ -39,19 +40,24 @@ def read(path):
         return f.read()
 
 
-def interrupted_run(root, scenes):
-    """Runs the case's run in a child Python and sends it SIGINT once tendril has started."""
+def interrupted_run(root, scenes, name="cut", signum=signal.SIGINT, as_tendril_repro=False):
+    """Runs the case's run `name` in a child Python and sends it `signum` once tendril has started.
+    as_tendril_repro: the child starts as a background job does (SIGINT ignored) and installs
+    tendril repro's stop handlers, as its main does."""
+    prologue = ("import signal; signal.signal(signal.SIGINT, signal.SIG_IGN)\n"
+                "from tendril_repro.common import install_stop_handlers; install_stop_handlers()\n"
+                if as_tendril_repro else "")
     child = subprocess.Popen([sys.executable, "-c", (
-        "import sys; sys.path.insert(0, %r)\n"
+        "import sys; sys.path.insert(0, %r)\n" + prologue +
         "from tendril_repro.common import Runner\n"
-        "Runner(%r, %r, %r).run('cut', %r, %r)\n") % (REPRO, root, BINDIR, scenes, SCENE, SETTINGS)],
+        "Runner(%r, %r, %r).run(%r, %r, %r)\n") % (REPRO, root, BINDIR, scenes, name, SCENE, SETTINGS)],
         stderr=subprocess.PIPE, text=True)
-    summary = os.path.join(root, "cut", "summary.json")
+    summary = os.path.join(root, name, "summary.json")
     deadline = time.monotonic() + 120
     while not os.path.exists(summary) and time.monotonic() < deadline and child.poll() is None:
         time.sleep(0.05)
     time.sleep(0.5)
-    child.send_signal(signal.SIGINT)
+    child.send_signal(signum)
     _, err = child.communicate(timeout=300)
     return child.returncode, err
 
@@ -87,6 +93,18 @@ def main():
                   stopped_at, len(got), len(want), first, got[first] if first < len(got) else "",
                   want[first] if first < len(want) else ""))
         check(wall > 0, "the wall time counts both legs")
+
+        # A scheduler's SIGTERM, to a case started in the background (SIGINT ignored), reaches the run
+        # too: it stops with its checkpoint and the rerun ends as the uninterrupted run.
+        code, err = interrupted_run(root, scenes, "term", signal.SIGTERM, as_tendril_repro=True)
+        term = os.path.join(root, "term")
+        status = (common.read_json(os.path.join(term, "summary.json")) or {}).get("status")
+        check(code != 0 and "Stopped: SIGTERM" in err, "SIGTERM stops the case (exit %s): %s" % (code, err[-300:]))
+        check(status == "stopped" and os.path.isfile(os.path.join(term, "checkpoint.txt")),
+              "the run stopped cleanly on the forwarded SIGTERM, with its checkpoint: status %s" % status)
+        out_term, _ = runner.run("term", SCENE, SETTINGS)
+        check(read(os.path.join(out_term, "energy.csv")) == read(os.path.join(ref, "energy.csv")),
+              "resumed after SIGTERM, the run ends as the uninterrupted one")
 
         before = os.path.getmtime(os.path.join(out, "summary.json"))
         again, _ = runner.run("cut", SCENE, SETTINGS)
