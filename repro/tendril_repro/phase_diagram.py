@@ -4,8 +4,9 @@ The paper: in the low-friction regime the spiral and folded phases are separated
 phase boundary, well approximated by quadratic curves in log(epsilon)-log(gamma) space; a thin
 enough sheet lets a filament fold without being much stiffer than it (the boundary's epsilon
 falls as gamma grows); mixed states occur close to the boundary. Ours: one `tendril sweep` of
-scenes/paper/ring_in_sheet.yaml over an epsilon x gamma grid, each run classified by the
-order-parameters observer at its end (l = 4, as the paper's snapshots at sigma = 30); the
+scenes/paper/ring_in_sheet.yaml over an epsilon x gamma grid (the sheet's level chosen per gamma
+row), each run classified by the order-parameters observer at its end (l = 4, as the paper's
+snapshots at sigma = 30); the
 boundary in each gamma row lies between the stiffest-sheet run that folded and the softest that
 coiled, and a quadratic (or, with two rows, a line) in log-log space is fitted through the
 brackets' middles. Checked: the stiff thick corner coils, the soft thin corner folds, no run
@@ -19,26 +20,27 @@ from .common import number, print_table
 
 SCENE = "paper/ring_in_sheet.yaml"
 SIZES = {
-    # 2 x 2 in the rows a level-3 sheet resolves (at gamma = 1e4 its bending length is below the
-    # triangles' edge and the thin sheet crumples: repro/README.md); 4 runs of 10-20 minutes.
-    "quick": {"epsilon": [10, 10000], "gamma": [100, 1000]},
-    # 4 x 3; 12 runs.
-    "full": {"epsilon": [10, 100, 1000, 10000], "gamma": [100, 1000, 10000]},
+    # 2 x 2 in the rows a level-3 sheet resolves; 4 runs of 10-20 minutes.
+    "quick": {"epsilon": [10, 10000], "levels": {100: 3, 1000: 3}},
+    # 4 x 3; 12 runs. The sheet's level per gamma row: at gamma = 1e4 a level-3 sheet's bending
+    # length is below the triangles' edge and the thin sheet crumples into itself (repro/README.md),
+    # so that row runs on level 4 (four times the triangles, about 1-2 h per run).
+    "full": {"epsilon": [10, 100, 1000, 10000], "levels": {100: 3, 1000: 3, 10000: 4}},
 }
-# wall_time: a run that stalls (the gamma = 1e4 row did, at dt ~ 1e-8) stops after two hours
-# with its checkpoint and is reported as not finished instead of holding the sweep (the longest
-# finished run took 34 minutes at load 4-6).
-SETTINGS = {"sigma": 30, "mu": 0, "level": 3, "resolution": 64, "l_end": 4, "integrator.wall_time": 7200}
+# wall_time: a run that stalls (the level-3 gamma = 1e4 row did, at dt ~ 1e-8) stops after two
+# hours with its checkpoint and is reported as not finished instead of holding the sweep; a rerun
+# continues it (the longest finished level-3 run took 34 minutes at load 4-6).
+SETTINGS = {"sigma": 30, "mu": 0, "resolution": 64, "l_end": 4, "integrator.wall_time": 7200}
 COLOURS = {"spiral": "tab:blue", "classical": "tab:green", "folded": "tab:red", "warped": "tab:orange",
            "mixed": "black", "ring": "tab:gray"}
 
 
-def phases(results):
-    """{(epsilon, gamma): row} with row["phase"] the run's phase at its end (its status and reason
-    when it did not finish: 'failed: ...', 'interrupted')."""
+def phases(results, axes=("epsilon", "gamma")):
+    """{(x, y): row} over the two swept parameters `axes`, with row["phase"] the run's phase at its
+    end (its status and reason when it did not finish: 'failed: ...', 'interrupted')."""
     out = {}
     for r in results:
-        key = (number(r.get("epsilon")), number(r.get("gamma")))
+        key = (number(r.get(axes[0])), number(r.get(axes[1])))
         phase = r.get("order_parameters.last.phase", "")
         finished = r.get("status") == "finished"
         if not finished:  # failed, or interrupted (a rerun continues it)
@@ -99,8 +101,10 @@ def polyfit(xs, ys, degree):
     return [b[i] / A[i][i] for i in range(n)]
 
 
-def draw(grid, brackets, coeffs, path, title):
-    """The phase picture (log epsilon across, log gamma up); skipped without matplotlib."""
+def draw(grid, brackets, coeffs, path, title, ylabel="gamma = (R / h)^2", ylog=True, columns=()):
+    """The phase picture (log epsilon across, gamma up, logarithmic unless ylog is False), with
+    each row's boundary bracket (y, x_lo, x_hi), each column's (x, y_lo, y_hi) and the fitted
+    boundary; skipped without matplotlib."""
     try:
         import matplotlib
         matplotlib.use("Agg")
@@ -116,15 +120,18 @@ def draw(grid, brackets, coeffs, path, title):
         seen.add(phase)
     for g, lo, hi in brackets:
         ax.plot([lo, hi], [g, g], color="0.6", lw=1, zorder=1)
+    for e, lo, hi in columns:
+        ax.plot([e, e], [lo, hi], color="0.6", lw=1, zorder=1)
     if coeffs:
         lg = [math.log10(g) for g, _, _ in brackets]
         xs = [min(lg) + (max(lg) - min(lg)) * i / 50 for i in range(51)]
         ax.plot([10 ** sum(c * x ** k for k, c in enumerate(coeffs)) for x in xs], [10 ** x for x in xs], "k--",
                 label="phase boundary (fit)")
     ax.set_xscale("log")
-    ax.set_yscale("log")
+    if ylog:
+        ax.set_yscale("log")
     ax.set_xlabel("epsilon = E_f / E_s")
-    ax.set_ylabel("gamma = (R / h)^2")
+    ax.set_ylabel(ylabel)
     ax.set_title(title, fontsize=9)
     ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.02, 1))
     fig.tight_layout()
@@ -181,13 +188,30 @@ def analyse(results, out, title, wall):
     return ok
 
 
-def phase_diagram(runner, size, out):
+def sweep_points(size):
+    """The sweep's runs, one point each (epsilon, gamma, the row's sheet level), the finest rows first
+    so that the longest runs start first. Newton as the price list has it per level
+    (bench/price_list/README.md): past contact `reuse` went 1.6x as fast as the template's `krylov`
+    on a level-3 sheet, and `krylov` 1.4x as far as `reuse` on level 4."""
     grid = SIZES[size]
-    spec = {"scene": SCENE, "grid": {"epsilon": grid["epsilon"], "gamma": grid["gamma"]}, "seeds": [1],
-            "set": dict(SETTINGS), "threads_per_run": 1}
+    rows = sorted(grid["levels"].items(), key=lambda gl: (-gl[1], gl[0]))
+    return [dict({"epsilon": e, "gamma": g, "level": level}, **({"integrator.newton": "reuse"} if level <= 3 else {}))
+            for g, level in rows for e in grid["epsilon"]]
+
+
+def levels_text(levels):
+    """'level 3 sheet' or 'level 3 sheet (level 4 at gamma = 10000)'."""
+    common = max(set(levels.values()), key=lambda v: (list(levels.values()).count(v), -v))
+    other = ", ".join("level %d at gamma = %g" % (lv, g) for g, lv in sorted(levels.items()) if lv != common)
+    return "level %d sheet" % common + (" (%s)" % other if other else "")
+
+
+def phase_diagram(runner, size, out):
+    spec = {"scene": SCENE, "list": sweep_points(size), "seeds": [1], "set": dict(SETTINGS), "threads_per_run": 1}
     results, wall = runner.sweep("phase_diagram", spec)
-    title = ("Fig. 5 (upper half): phases at sigma = %g, mu = %g, l = %g; level %d sheet, %d elements"
-             % (SETTINGS["sigma"], SETTINGS["mu"], SETTINGS["l_end"], SETTINGS["level"], SETTINGS["resolution"]))
+    title = ("Fig. 5 (upper half): phases at sigma = %g, mu = %g, l = %g; %s, %d elements"
+             % (SETTINGS["sigma"], SETTINGS["mu"], SETTINGS["l_end"], levels_text(SIZES[size]["levels"]),
+                SETTINGS["resolution"]))
     return analyse(results, out, title, wall)
 
 

@@ -5,7 +5,8 @@ log10 epsilon > b(log10 gamma) for a quadratic b, and coils below. The case must
 run, bracket the boundary in each gamma row, fit the quadratic through the brackets' middles
 exactly, draw the picture, and say reproduced; a spiral placed at a weaker confinement than a
 fold, a boundary rising with gamma, a wrong corner and a failed run must each make it say not
-reproduced. Usage: test_phase_diagram_analysis.py REPRO_SOURCE_DIR"""
+reproduced. The sweep's runs carry each gamma row's sheet level (the full size's thin row on level
+4), finest rows first. Usage: test_phase_diagram_analysis.py REPRO_SOURCE_DIR"""
 import csv
 import importlib
 import importlib.util
@@ -112,6 +113,18 @@ def main():
     def mixed(e, g):
         return "mixed" if (e, g) == (1000, 1000) else three_rows(e, g)
     check(analyse(table(mixed), out)[0], "a mixed run near the boundary is allowed")
+
+    # The sweep's runs: every epsilon x gamma once, with its row's level, the level-4 row first.
+    full = pd.sweep_points("full")
+    check(sorted((p["epsilon"], p["gamma"]) for p in full) == sorted((e, g) for e in EPS for g in GAM),
+          "the full sweep is the 4 x 3 grid: %s" % full)
+    check(all(p["level"] == (4 if p["gamma"] == 10000 else 3) for p in full), "gamma = 1e4 on level 4, the rest on 3")
+    check([p["gamma"] for p in full[:4]] == [10000] * 4, "the level-4 row starts first")
+    check(all(p["level"] == 3 for p in pd.sweep_points("quick")), "the quick sweep is all level 3")
+    check(all(p.get("integrator.newton") == ("reuse" if p["level"] == 3 else None) for p in full),
+          "level 3 with newton: reuse, level 4 with the template's krylov")
+    check(pd.levels_text({100: 3, 1000: 3, 10000: 4}) == "level 3 sheet (level 4 at gamma = 10000)"
+          and pd.levels_text({100: 3}) == "level 3 sheet", "the title names the levels")
     print("%d failure(s)" % len(failures))
     return 1 if failures else 0
 
