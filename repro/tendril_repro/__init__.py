@@ -5,6 +5,7 @@ from .converse_sheet import converse_sheet
 from .first_contact import first_contact
 from .folded_cascade import folded_cascade
 from .phase_diagram import phase_diagram
+from .phase_diagram_friction import phase_diagram_friction
 from .polar_field import injection_vs_uniform, polar_field
 from .rigid_sphere import bending_energy, disorder_friction
 
@@ -18,4 +19,5 @@ CASES = {
     "converse_sheet": converse_sheet,
     "folded_cascade": folded_cascade,
     "phase_diagram": phase_diagram,
+    "phase_diagram_friction": phase_diagram_friction,
 }

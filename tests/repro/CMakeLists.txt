@@ -12,6 +12,10 @@ if(DEBIAN_PYTHON3)
   # hours: repro/README.md).
   add_test(NAME Repro.PhaseDiagramAnalysis
     COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_phase_diagram_analysis.py ${PROJECT_SOURCE_DIR}/repro)
+  # Fig. 5's lower half, the same on synthetic tables over epsilon x mu (its runs are on a level-4
+  # sheet, hours each).
+  add_test(NAME Repro.PhaseDiagramFrictionAnalysis
+    COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_phase_diagram_friction_analysis.py ${PROJECT_SOURCE_DIR}/repro)
   # A case's run stopped by SIGINT continues on the rerun (a real Newmark run, ~30 s).
   add_test(NAME Repro.RunsContinueWhereTheyStopped
     COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_runner_resume.py ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
