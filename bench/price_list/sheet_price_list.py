@@ -73,6 +73,18 @@ def write_csv(path, rows):
     os.replace(tmp, path)
 
 
+def write_context(path, start, load0, reference):
+    """Writes (atomically) and returns what the numbers were measured with: command, commit,
+    machine, load at start and end, BLAS threads, the reference and the total time."""
+    commit = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
+    context = (f"command: {' '.join(sys.argv)}\ncommit: {commit}\nmachine: {platform.processor() or platform.machine()}, "
+               f"{os.cpu_count()} cores, load {load0[0]:.2f} at start, {os.getloadavg()[0]:.2f} at end\n"
+               f"OPENBLAS_NUM_THREADS={os.environ['OPENBLAS_NUM_THREADS']}\n"
+               f"reference: {reference}\ntotal: {time.time() - start:.0f} s\n")
+    write_atomic(path, context)
+    return context
+
+
 def at_l(rows, l_fix, column):
     """column at l = l_fix, linear in l between the two accepted steps around it."""
     pts = [(math.exp(float(r["time"])), float(r[column])) for r in rows]  # l = exp(lambda t), lambda = 1
@@ -191,13 +203,8 @@ def main():
         rows.append(row)
         print(", ".join(f"{k} {v}" for k, v in row.items()), flush=True)
         write_csv(csv_path, rows)
-    commit = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
-    context = (f"command: {' '.join(sys.argv)}\ncommit: {commit}\nmachine: {platform.processor() or platform.machine()}, "
-               f"{os.cpu_count()} cores, load {load0[0]:.2f} at start, {os.getloadavg()[0]:.2f} at end\n"
-               f"OPENBLAS_NUM_THREADS={os.environ['OPENBLAS_NUM_THREADS']}\n"
-               f"reference: the first row ({grid['rows'][0][1]}, {grid['rows'][0][2]} elements), errors at l = {grid['l_fix']}\n"
-               f"total: {time.time() - start:.0f} s\n")
-    write_atomic(os.path.join(out, "sheet_price_list_context.txt"), context)
+    context = write_context(os.path.join(out, "sheet_price_list_context.txt"), start, load0,
+                            f"the first row ({grid['rows'][0][1]}, {grid['rows'][0][2]} elements), errors at l = {grid['l_fix']}")
     plot(rows, os.path.join(out, "sheet_price_list.png"))
     print(f"wrote {csv_path}\n{context}", end="")
 
