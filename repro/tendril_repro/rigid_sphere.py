@@ -120,7 +120,10 @@ def disorder_friction(runner, size, out):
     """
     quick = size == "quick"
     mus = [0.0, 1.0] if quick else [0.0, 0.3, 0.6, 1.0]
-    seeds = [1, 2] if quick else [1, 2, 3]
+    # With friction D follows the path each realization takes (stick or slip, contact by
+    # contact), and at 64 elements it spreads widely between seeds (0.25-0.91 at mu = 1, l = 2.5):
+    # the statistics need seeds more than resolution. The paper has 6-10 realizations.
+    seeds = [1, 2, 3, 4] if quick else [1, 2, 3, 4, 5, 6]
     settings = {"resolution": 64, "l_end": 2.5} if quick else {"resolution": 64, "l_end": 3}
     rows, stats = [], {}
     for mu in mus:

@@ -7,8 +7,9 @@
 #   tendril run scenes/paper/ring_in_rigid_sphere_contact.yaml --set l_end=5 --set mu=0.8 --set seed=2
 # Why these integrator settings (scenes/paper/README.md has the measurements): generalized-alpha
 # with rho_infinity 0.5 and a kept factorization take a 64-element ring to l = 3 in seconds; the
-# default rho_infinity 0.9 with full Newton took 100 s for the same run. The error tolerance 3e-4
-# (default 1e-4) takes a quarter of the steps with friction (stick-slip events).
+# default rho_infinity 0.9 with full Newton took 100 s for the same run. Rotations enter the
+# error at the radius of gyration, which with friction takes a fifth of the steps rotations in
+# rad took, on the converged path (below).
 scene: {name: ring-in-rigid-sphere-contact, description: "the paper's ring filament in a rigid sphere, past first self-contact"}
 
 parameters:
@@ -62,7 +63,14 @@ integrator:
   type: newmark
   t_end: "${ln(l_end) / lambda}"
   dt: 1.0e-4
-  error_tolerance: 3.0e-4           # local error / model size; 1e-4 took 4x the steps with friction
+  # Local error / model size, with a rotation counted as the displacement it gives at the
+  # section's radius of gyration. With friction the path (stick or slip at each contact) is
+  # what the error must follow: at mu = 1 the earlier 3e-4 with rotations in rad was 21 % off
+  # the converged U_b at l = 2.45 in 58,692 steps; this is 1.1 % off in 12,684
+  # (bench/price_list/README.md, friction_price_list.py). In rad, the beam's rotary ringing
+  # held the steps near 1e-5 s throughout.
+  error_tolerance: 1.0e-4
+  rotation_error: gyration
   rho_infinity: 0.5                 # generalized-alpha: damps the unresolved axial and contact modes
   newton: reuse                     # keep the factorization across iterations and steps
   damping: {ratio: "${zeta}", frequency: "${omega2}"}   # small subcritical viscous damping

@@ -61,7 +61,14 @@ integrator:
   type: newmark
   t_end: "${ln(l_end) / lambda}"
   dt: 1.0e-4
-  error_tolerance: 3.0e-4           # local error / model size; 1e-4 took 4x the steps with friction
+  # Local error / model size, with a rotation counted as the displacement it gives at the
+  # section's radius of gyration. With friction the path (stick or slip at each contact) is
+  # what the error must follow: at mu = 1 the earlier 3e-4 with rotations in rad was 21 % off
+  # the converged U_b at l = 2.45 in 58,692 steps; this is 1.1 % off in 12,684
+  # (bench/price_list/README.md, friction_price_list.py). In rad, the beam's rotary ringing
+  # held the steps near 1e-5 s throughout.
+  error_tolerance: 1.0e-4
+  rotation_error: gyration
   rho_infinity: 0.5                 # generalized-alpha: damps the unresolved axial and contact modes
   newton: reuse                     # keep the factorization across iterations and steps
   damping: {ratio: "${zeta}", frequency: "${omega2}"}   # small subcritical viscous damping
