@@ -139,6 +139,7 @@ Resumed resume_from_checkpoint(const std::string& path, const std::string& integ
   r.last_iterations = int(get("last_iterations", false));
   r.last_residual = get("last_residual", false);
   r.last_error = get("last_error", false);
+  r.after_rejection = get("after_rejection", false) != 0.0;
   return r;
 }
 

@@ -35,6 +35,8 @@ struct Resumed {
   // How the checkpoint's step was accepted, so the resumed run reports that step as it was.
   int last_iterations = 0;
   double last_residual = 0.0, last_error = 0.0;
+  // A stop request that ended a run of rejections: the next accepted step must not grow.
+  bool after_rejection = false;
 };
 // Restores the checkpoint's state into `sys` and returns the integrator's counters; throws
 // Error naming the file if it belongs to another integrator or lacks an entry.

@@ -36,6 +36,10 @@ void NewmarkIntegrator::run(Run& run) {
   // state exactly as the uninterrupted run reported that step (the outputs' rows stay identical).
   int last_iterations = 0;
   double last_residual = 0, last_error = 0;
+  // No growth right after a rejected attempt (Hairer & Wanner's rule). A stop request can end a
+  // run of rejections, so the checkpoint keeps it: else the resumed run's next step grows where
+  // the uninterrupted one's does not.
+  bool after_rejection = false;
 
   // --- the initial state: fresh (initial velocities, a0 from the equation of motion) or resumed ---
   if (!c.resume_from.empty()) {
@@ -47,6 +51,7 @@ void NewmarkIntegrator::run(Run& run) {
     damping_mass = r.damping_mass;
     if (r.solver_ldlt) sys.solver().set_kind(Factorization::LDLT);
     last_iterations = r.last_iterations, last_residual = r.last_residual, last_error = r.last_error;
+    after_rejection = r.after_rejection;
     if (s_.generalized_alpha()) stepper.set_pseudo_acceleration(r.pseudo_acceleration);  // empty: from a
     run.log("newmark: resumed from " + c.resume_from + " at t = " + format_number(model.state().t) + ", step " +
             std::to_string(accepted));
@@ -85,7 +90,8 @@ void NewmarkIntegrator::run(Run& run) {
     cp.scalars = {{"h_next", h}, {"steps", double(accepted)}, {"work_external", work.external},
                   {"work_damping", work.damping}, {"damping_mass", damping_mass},
                   {"solver_ldlt", stepper.next_factorization_ldlt() ? 1.0 : 0.0},
-                  {"last_iterations", double(last_iterations)}, {"last_residual", last_residual}, {"last_error", last_error}};
+                  {"last_iterations", double(last_iterations)}, {"last_residual", last_residual}, {"last_error", last_error},
+                  {"after_rejection", after_rejection ? 1.0 : 0.0}};
     return cp;
   };
   auto write_outputs = [&] {
@@ -108,7 +114,6 @@ void NewmarkIntegrator::run(Run& run) {
 
   std::string last_failure;
   dynamics::RejectionLog rejection_log;
-  bool after_rejection = false;  // no growth right after a rejected attempt (Hairer & Wanner's rule)
   while (reason.empty()) {
     // Stretch a step by up to 10 % rather than leave a sliver before t_end: on a tiny step the
     // accelerations du / (beta h^2) are dominated by the round-off of the positions.
