@@ -24,9 +24,11 @@ struct Scene {
   explicit Scene(const std::string& yaml) { scene = load_scene_text(yaml, "test.yaml", SceneOptions{}, loader); }
   Model& model() { return scene->model; }
   // Runs the integrator; the run stays alive for inspection.
-  std::unique_ptr<ProbeRun> run(const std::string& dir, ProbeRun::Probe probe = {}, int stop_after = -1) {
+  std::unique_ptr<ProbeRun> run(const std::string& dir, ProbeRun::Probe probe = {}, int stop_after = -1,
+                                int stop_after_rejections = -1) {
     auto r = std::make_unique<ProbeRun>(scene->model, dir, std::move(probe));
     r->stop_after = stop_after;
+    r->stop_after_rejections = stop_after_rejections;
     scene->integrator->run(*r);
     return r;
   }

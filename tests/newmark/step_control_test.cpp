@@ -182,6 +182,53 @@ TEST(NewmarkStepControl, ResumedRunContinuesToTheBit) {
   EXPECT_EQ(run_a->steps[40].dt, run_c->steps.back().dt);
 }
 
+double error_estimate(const tendril::StepInfo& s) {
+  for (const auto& [name, value] : s.scalars)
+    if (name == "error_estimate") return value;
+  return -1;
+}
+
+TEST(NewmarkStepControl, StopInsideARunOfRejectionsResumesToTheBit) {
+  // The step after a rejected attempt may not grow. A stop request that lands in a rejection
+  // must carry that rule into the checkpoint, else the resumed run's next step grows where the
+  // uninterrupted one's does not. Stop at each of the run's rejections in turn and resume.
+  // (max_iterations: 3 makes Newton fail now and then; the halved retry's error is then small
+  // enough that only the rule keeps the next dt from growing. Without the fix this fails.)
+  const std::string common = "dt: 0.01, error_tolerance: 1.0e-4, dt_min: 1.0e-6, max_steps: 60, t_end: 10, indefinite: reject, max_iterations: 3";
+  Scene a(rod(common));
+  auto run_a = a.run(test_dir("reject_stop_whole"));
+  ASSERT_EQ(run_a->stats().stop_reason, "max_steps reached");
+  const int rejections = run_a->stats().rejected_steps;
+  ASSERT_GE(rejections, 3);
+  ASSERT_EQ(run_a->steps.size(), 61u);
+
+  int rule_held_growth = 0;  // stops after which the step's error alone would have let dt grow
+  for (int k = 1; k <= rejections; ++k) {
+    SCOPED_TRACE("stopped at rejection " + std::to_string(k));
+    const std::string dir = test_dir("reject_stop_" + std::to_string(k));
+    Scene b(rod(common));
+    auto run_b = b.run(dir, {}, -1, k);
+    ASSERT_EQ(run_b->stats().stop_reason, "stopped on request");
+    ASSERT_EQ(run_b->stats().rejected_steps, k);
+    const int s = run_b->steps.back().step;  // the last accepted step before the stop
+    if (s + 2 <= 60 && error_estimate(run_a->steps[s + 1]) < std::pow(0.9, 3)) {
+      ++rule_held_growth;
+      EXPECT_LE(run_a->steps[s + 2].dt, run_a->steps[s + 1].dt);
+    }
+
+    Scene c(rod(common + ", resume_from: " + dir + "/checkpoint.txt"));
+    auto run_c = c.run(dir + "_resumed");
+    EXPECT_EQ(run_c->stats().stop_reason, "max_steps reached");
+    ASSERT_EQ(run_c->steps.front().step, s);
+    ASSERT_EQ(run_c->steps.back().step, 60);
+    for (std::size_t i = 1; i < run_c->steps.size(); ++i)
+      EXPECT_EQ(run_c->steps[i].dt, run_a->steps[s + i].dt) << "step " << s + i;
+    expect_same_state(a.model().state(), c.model().state());
+  }
+  // The rule must have mattered somewhere, or this test could not catch its loss.
+  EXPECT_GE(rule_held_growth, 1);
+}
+
 TEST(NewmarkStepControl, WallTimeStopsWithACheckpoint) {
   Scene s(rod("dt: 0.01, adaptive: false, wall_time: 1.0e-9"));
   auto run = s.run(test_dir("wall_time"));

@@ -1,7 +1,7 @@
 #pragma once
 // Test harness shared by the integrator tests: a Run that records every accepted step
 // (a probe sees the model at each one) instead of calling observers, optionally writes into
-// an output folder and asks for a stop after a given number of steps, plus a fixture that
+// an output folder and asks for a stop after a given number of steps or rejections, plus a fixture that
 // loads a scene text through the kernel (plugins from the build tree) and keeps it alive.
 #include <functional>
 #include <memory>
@@ -40,12 +40,17 @@ class RecordingRun final : public Run {
   }
   void set_progress(double f) override { progress = f; }
   void log(const std::string& line) override { log_lines.push_back(line); }
-  bool stop_requested() const override { return stop_after >= 0 && int(steps.size()) > stop_after; }
+  bool stop_requested() const override {
+    return (stop_after >= 0 && int(steps.size()) > stop_after) ||
+           (stop_after_rejections > 0 && stats_.rejected_steps >= stop_after_rejections);
+  }
 
   std::vector<StepInfo> steps;
   std::vector<std::string> log_lines;
   double progress = 0.0;
   int stop_after = -1;  // >= 0: request a stop once this many steps were recorded
+  // > 0: request a stop once this many attempts were rejected (a stop inside a run of rejections)
+  int stop_after_rejections = -1;
 
  private:
   Timers timers_;
