@@ -348,6 +348,14 @@ struct LinearSolver::Impl {
       throw Error(std::string("LinearSolver::solve: CHOLMOD solve failed: ") + status_text(common.status));
   }
 
+  void apply_inverse(const double* b, double* x, int n) const {
+    if (!factor_valid)
+      throw Error("LinearSolver::apply_inverse: no valid factorization (" + last_failure + ")");
+    if (n == 0) return;
+    solve_once(b, n);
+    std::memcpy(x, x_work->x, sizeof(double) * std::size_t(n));  // separate storage, so x may alias b
+  }
+
   void solve(const double* b, double* x, int n) const {
     if (!factor_valid)
       throw Error("LinearSolver::solve: no valid factorization (" + last_failure + ")");
@@ -400,6 +408,11 @@ FactorResult LinearSolver::factorize(const SparseMatrix& A) {
 void LinearSolver::solve(const double* b, double* x) const {
   if (impl_->kind == Factorization::LU) return impl_->lu.solve(b, x);
   impl_->solve(b, x, impl_->factor ? int(impl_->factor->n) : 0);
+}
+
+void LinearSolver::apply_inverse(const double* b, double* x) const {
+  if (impl_->kind == Factorization::LU) return impl_->lu.apply_inverse(b, x);
+  impl_->apply_inverse(b, x, impl_->factor ? int(impl_->factor->n) : 0);
 }
 
 int LinearSolver::symbolic_analyses() const { return impl_->analyses + impl_->lu.analyses(); }

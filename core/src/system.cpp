@@ -646,4 +646,9 @@ void System::solve(const std::vector<double>& b, std::vector<double>& x) {
   solver_.solve(b.data(), x.data());
 }
 
+void System::apply_inverse(const double* b, double* x) {
+  ScopedTimer t(timers_, "solve");
+  solver_.apply_inverse(b, x);
+}
+
 }  // namespace tendril

@@ -176,6 +176,18 @@ void UmfpackLu::solve(const double* b, double* x) const {
   std::memcpy(x, x_work_.data(), sizeof(double) * std::size_t(n_));  // x may alias b
 }
 
+void UmfpackLu::apply_inverse(const double* b, double* x) const {
+  if (!valid_) throw Error("LinearSolver::apply_inverse: no valid factorization (" + last_failure_ + ")");
+  if (n_ == 0) return;
+  x_work_.resize(std::size_t(n_));
+  double control[UMFPACK_CONTROL], info[UMFPACK_INFO];
+  umfpack_di_defaults(control);
+  control[UMFPACK_IRSTEP] = 0;  // a preconditioner: the substitutions only
+  const int s = umfpack_di_solve(UMFPACK_A, Ap_.data(), Ai_.data(), Ax_.data(), x_work_.data(), b, numeric_, control, info);
+  if (s != UMFPACK_OK) throw Error("LinearSolver::apply_inverse: UMFPACK solve failed: " + status_text(s));
+  std::memcpy(x, x_work_.data(), sizeof(double) * std::size_t(n_));  // x may alias b
+}
+
 std::string UmfpackLu::version() {
   return "UMFPACK " + std::to_string(UMFPACK_MAIN_VERSION) + "." + std::to_string(UMFPACK_SUB_VERSION) + "." +
          std::to_string(UMFPACK_SUBSUB_VERSION);

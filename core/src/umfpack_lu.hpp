@@ -19,6 +19,7 @@ class UmfpackLu {
   // A in either storage (an upper triangle stands for its symmetric matrix).
   FactorResult factorize(const SparseMatrix& A);
   void solve(const double* b, double* x) const;  // x may alias b
+  void apply_inverse(const double* b, double* x) const;  // no refinement, no residual check
   int analyses() const { return analyses_; }
   void clear();  // drops analysis and factor
   static std::string version();

@@ -285,15 +285,10 @@ bool NewmarkStep::krylov_solve(const std::vector<double>& r, std::vector<double>
   const int n = int(r.size());
   if (!factor_valid_ || factor_n_ != n) return false;
   build_effective(effective_);
-  std::vector<double> in(std::size_t(n), 0.0), out(std::size_t(n), 0.0);
   const GmresResult g = preconditioned_gmres(
       n, [&](const double* x, double* y) { effective_.multiply(x, y); },
-      [&](const double* x, double* y) {
-        in.assign(x, x + n);
-        sys_.solve(in, out);
-        std::copy(out.begin(), out.end(), y);
-      },
-      r, d, s_.krylov_tolerance, s_.krylov_max_iterations);
+      [&](const double* x, double* y) { sys_.apply_inverse(x, y); }, r, d, s_.krylov_tolerance,
+      s_.krylov_max_iterations);
   krylov_iterations_ += g.iterations;
   return g.converged;
 }

@@ -1,7 +1,7 @@
 // LinearSolver (CHOLMOD): solutions against known vectors, reuse of the symbolic analysis,
 // failure reporting for matrices that are not positive definite or singular, and the inertia
 // reported by LDL^T against closed-form and dense eigenvalues, and the residual check that
-// refuses a numerically singular solve.
+// refuses a numerically singular solve (and its absence in apply_inverse, the preconditioner).
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
@@ -205,6 +205,24 @@ TEST(LinearSolverCholesky, SolveBeforeFactorizeThrows) {
   LinearSolver solver;
   double b = 1.0, x = 0.0;
   EXPECT_THROW(solver.solve(&b, &x), Error);
+  EXPECT_THROW(solver.apply_inverse(&b, &x), Error);
+}
+
+TEST(LinearSolverCholesky, ApplyInverseIsTheSubstitutionAlone) {
+  // The preconditioner's path: the same substitutions as solve(), so on a well-conditioned
+  // matrix the same solution to round-off, also in place; supernodal (3D) and LDL^T alike.
+  for (Factorization kind : {Factorization::Cholesky, Factorization::LDLT}) {
+    const SparseMatrix A = spd_matrix(9, 8, 7, 5, 1);
+    const std::vector<double> x_exact = random_vector(A.n, 6);
+    std::vector<double> b = times(A, x_exact), x(b.size());
+    LinearSolver solver(kind);
+    ASSERT_TRUE(solver.factorize(A).ok);
+    solver.apply_inverse(b.data(), x.data());
+    EXPECT_LT(relative_residual(A, x, b), 1e-12);
+    EXPECT_LT(relative_error(x, x_exact), 1e-12);
+    solver.apply_inverse(b.data(), b.data());
+    EXPECT_EQ(b, x);
+  }
 }
 
 // Inertia of the shifted Laplacian L - sigma I: the number of closed-form eigenvalues of L
@@ -360,6 +378,8 @@ TEST(LinearSolverCholesky, NumericallySingularSolveIsRefusedByItsResidual) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("numerically singular: the solution leaves a relative residual"), std::string::npos) << e.what();
   }
+  // As a preconditioner the same factor is applied without the check: GMRES absorbs its error.
+  EXPECT_NO_THROW(solver.apply_inverse(b.data(), x.data()));
   b[n - 1] = -1.0;  // balanced: in the range of the chain; x = its (unique up to the constant) solution
   solver.solve(b.data(), x.data());
   for (int i = 0; i + 1 < n; ++i) EXPECT_NEAR(x[i] - x[i + 1], 1.0, 1e-6) << i;  // unit stretch of every link

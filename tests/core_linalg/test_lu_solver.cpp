@@ -111,6 +111,17 @@ TEST(LinearSolverLu, SolutionMayAliasTheRightHandSide) {
   EXPECT_LT((v - ref).norm(), 1e-12 * ref.norm());
 }
 
+TEST(LinearSolverLu, ApplyInverseSolvesWithoutRefinement) {
+  // UMFPACK with its iterative refinement off: still the solution to round-off here, in place too.
+  const Eigen::MatrixXd M = convection_diffusion(12, 10, 2.5);
+  LinearSolver solver(Factorization::LU);
+  ASSERT_TRUE(solver.factorize(from_dense_full(M, 1)).ok);
+  Eigen::VectorXd v = random_vector(int(M.rows()), 5);
+  const Eigen::VectorXd ref = M.partialPivLu().solve(v);
+  solver.apply_inverse(v.data(), v.data());
+  EXPECT_LT((v - ref).norm(), 1e-12 * ref.norm());
+}
+
 TEST(LinearSolverLu, TakesASymmetricUpperTriangleAndItsDeterminantSign) {
   // Symmetric indefinite: a shifted 2D Laplacian with 3 eigenvalues below the shift.
   const int nx = 6, ny = 5;

@@ -45,6 +45,11 @@ class LinearSolver {
   // Solves A x = b with the last successful factorization (x may alias b). Not for concurrent
   // calls on one instance: it reuses scratch memory.
   void solve(const double* b, double* x) const;
+  // x = A^-1 b by one forward and back substitution with the last successful factorization,
+  // without solve()'s residual check and refinement: for a preconditioner, whose inexactness
+  // the outer Krylov iteration absorbs (the check would cost a product with A, and the
+  // refinement a second substitution, at every application). x may alias b.
+  void apply_inverse(const double* b, double* x) const;
   int symbolic_analyses() const;  // how many times the analysis ran (tests check reuse)
   // "CHOLMOD 4.0.3 (...), UMFPACK 5.7.9, BLAS: OpenBLAS 0.3.21 (2 threads)"
   static std::string backend_description();

@@ -114,6 +114,8 @@ class System {
   // Factorizes A (timed as "factorization") and reports the outcome.
   FactorResult factorize(const SparseMatrix& A);
   void solve(const std::vector<double>& b, std::vector<double>& x);  // timed as "solve"
+  // The last factorization as a preconditioner (LinearSolver::apply_inverse), timed as "solve".
+  void apply_inverse(const double* b, double* x);
   Timers& timers() { return timers_; }
   int pattern_rebuilds() const { return pattern_rebuilds_; }
 
