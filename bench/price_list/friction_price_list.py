@@ -16,14 +16,11 @@ DIR/friction_price_list_context.txt and DIR/friction_price_list.png, atomically,
 every run in DIR/runs/<row>.
 """
 import argparse
-import csv
-import json
 import os
-import subprocess
 import sys
 import time
 
-from sheet_price_list import at_l, first_self_contact, write_context, write_csv
+from sheet_price_list import at_l, first_self_contact, run_template, write_context, write_csv
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
@@ -52,23 +49,9 @@ QUICK = dict(mus=(1,), resolution=64, l_fix=2.15, l_end=2.2,
 
 
 def run_row(tendril, out, name, settings):
-    folder = os.path.join(out, "runs", name)
-    cmd = [tendril, "run", SCENE, "--out", folder, "--quiet"]
-    for k, v in settings.items():
-        cmd += ["--set", f"{k}={v}"]
-    t0 = time.time()
-    done = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-    wall = time.time() - t0
-    if done.returncode != 0:
-        raise RuntimeError(f"{name}: tendril run exited {done.returncode}: {done.stderr.strip().splitlines()[-1:]}")
-    with open(os.path.join(folder, "summary.json")) as f:
-        summary = json.load(f)
+    summary, energy, order, wall, _ = run_template(tendril, SCENE, os.path.join(out, "runs", name), settings)
     if summary.get("status") != "finished":
         raise RuntimeError(f"{name}: the run stopped before l_end ({summary.get('stop_reason')})")
-    with open(os.path.join(folder, "energy.csv")) as f:
-        energy = list(csv.DictReader(f))
-    with open(os.path.join(folder, "order_parameters.csv")) as f:
-        order = list(csv.DictReader(f))
     return summary, energy, order, wall
 
 

@@ -94,17 +94,18 @@ def at_l(rows, l_fix, column):
     raise ValueError(f"the run does not reach l = {l_fix} (last l = {pts[-1][0]:.4f})")
 
 
-def run_row(tendril, out, name, level, resolution, extra, l_end):
-    folder = os.path.join(out, "runs", name)
-    cmd = [tendril, "run", SCENE, "--out", folder, "--set", f"level={level}", "--set", f"resolution={resolution}",
-           "--set", f"l_end={l_end}"]
-    for k, v in extra.items():
+def run_template(tendril, scene, folder, settings):
+    """One `tendril run` of a template with --set values (an ordered dict), as a user runs it;
+    its summary, energy.csv and order_parameters.csv rows (empty without that observer), the
+    wall time and the command."""
+    cmd = [tendril, "run", scene, "--out", folder, "--quiet"]
+    for k, v in settings.items():
         cmd += ["--set", f"{k}={v}"]
     t0 = time.time()
     done = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
     wall = time.time() - t0
     if done.returncode != 0:
-        raise RuntimeError(f"{name}: tendril run exited {done.returncode}: {done.stderr.strip().splitlines()[-1:]}")
+        raise RuntimeError(f"{folder}: tendril run exited {done.returncode}: {done.stderr.strip().splitlines()[-1:]}")
     with open(os.path.join(folder, "summary.json")) as f:
         summary = json.load(f)
     with open(os.path.join(folder, "energy.csv")) as f:
@@ -114,6 +115,11 @@ def run_row(tendril, out, name, level, resolution, extra, l_end):
         with open(os.path.join(folder, "order_parameters.csv")) as f:
             order = list(csv.DictReader(f))
     return summary, energy, order, wall, cmd
+
+
+def run_row(tendril, out, name, level, resolution, extra, l_end):
+    return run_template(tendril, SCENE, os.path.join(out, "runs", name),
+                        dict({"level": level, "resolution": resolution, "l_end": l_end}, **extra))
 
 
 FILAMENT_RADIUS = 0.0005  # the template's r (m)
