@@ -116,8 +116,9 @@ def main():
             rows.append(row)
             print(", ".join(f"{k} {v}" for k, v in row.items()), flush=True)
             write_csv(csv_path, rows)
+    reference = " ".join(f"{k}={v}" for k, v in grid["rows"][0][1].items())
     context = write_context(os.path.join(out, "friction_price_list_context.txt"), start, load0,
-                            f"the first row of each mu ({grid['rows'][0][1]}), {grid['resolution']} elements, "
+                            f"the first row of each mu ({reference}), {grid['resolution']} elements, "
                             f"U_b at l = {grid['l_fix']}")
     plot(rows, os.path.join(out, "friction_price_list.png"))
     print(f"wrote {csv_path}\n{context}", end="")
