@@ -9,6 +9,7 @@ import os
 import shutil
 import signal
 import subprocess
+import tempfile
 import time
 
 
@@ -155,6 +156,49 @@ class Runner:
         if p.returncode not in (0, 1):  # 1: some run failed, recorded in the table
             raise RuntimeError("%s: tendril sweep %s exited with %d" % (name, path, p.returncode))
         return read_csv(os.path.join(out, "results.csv")), wall
+
+    def resolved_scene(self, scene, settings):
+        """The scene (relative to scenes/) as `tendril check --resolved` writes it with --set settings."""
+        with tempfile.TemporaryDirectory() as tmp:
+            path = os.path.join(tmp, "scene.yaml")
+            cmd = [self.tendril, "check", os.path.join(self.scenes, scene), "--resolved", path]
+            for k, v in settings.items():
+                cmd += ["--set", "%s=%s" % (k, v)]
+            p = subprocess.run(cmd, capture_output=True, text=True)
+            if p.returncode != 0:
+                raise RuntimeError("tendril check failed: " + (p.stderr or p.stdout).strip())
+            with open(path) as f:
+                return f.read()
+
+    def adopt(self, sweep, run, source, scene, settings, ignore=("wall_time",)):
+        """Copies the finished sweep run in folder `source` into sweep `sweep` as its run `run`
+        (which the sweep then keeps), when its resolved scene is the one `scene` with --set
+        `settings` resolves to, but for lines of the keys `ignore` (limits, not physics): one
+        simulation shared by two cases instead of made twice. Returns whether it copied."""
+        target = os.path.join(self.root, sweep, "runs", run)
+        record = read_json(os.path.join(source, "run.json")) or {}
+        if os.path.exists(target) or record.get("status") != "finished":
+            return False
+
+        def physics(text):
+            return [line for line in text.splitlines() if line.strip().split(":")[0] not in ignore]
+
+        wanted = self.resolved_scene(scene, settings)
+        try:
+            with open(os.path.join(source, "scene.yaml")) as f:
+                if physics(f.read()) != physics(wanted):
+                    return False
+        except OSError:
+            return False
+        partial = target + ".part"
+        shutil.rmtree(partial, ignore_errors=True)
+        shutil.copytree(source, partial)
+        with open(os.path.join(partial, "scene.yaml"), "w") as f:
+            f.write(wanted)
+        write_json(os.path.join(partial, "run.json"), dict(record, adopted_from=os.path.abspath(source)))
+        os.replace(partial, target)
+        print("%s: run %s is %s (the same scene), kept rather than run again" % (sweep, run, source), flush=True)
+        return True
 
     def reference(self, *args):
         p = subprocess.run([self.tendril, "reference"] + list(args), capture_output=True, text=True)

@@ -16,7 +16,6 @@ leaves the sheet alone (spiral, classical) lie at a softer sheet than one that d
 (phase_diagram_friction.png); the paper's boundaries are drawn, not tabulated, so only these
 qualitative features are checked.
 """
-import math
 import os
 
 from .common import number, print_table
@@ -102,8 +101,22 @@ def analyse(results, out, title, wall):
     return ok
 
 
+def adopt_frictionless_runs(runner, grid):
+    """Without friction this cut's runs are the upper half's gamma = 1e4 row (the same scene and
+    numbers on the same level-4 sheet; only the wall-time limit differs). Where
+    `tendril repro phase_diagram --size full` finished one under the same --out, it is copied in
+    rather than made again: hours each."""
+    for e in grid["epsilon"]:
+        if 0 in grid["mu"]:
+            source = os.path.join(runner.root, "phase_diagram", "runs",
+                                  "epsilon=%g_gamma=%g_level=%d_seed=1" % (e, SETTINGS["gamma"], SETTINGS["level"]))
+            runner.adopt("phase_diagram_friction", "epsilon=%g_mu=0_seed=1" % e, source, SCENE,
+                         dict(SETTINGS, epsilon=e, mu=0, seed=1))
+
+
 def phase_diagram_friction(runner, size, out):
     grid = SIZES[size]
+    adopt_frictionless_runs(runner, grid)
     spec = {"scene": SCENE, "grid": {"epsilon": grid["epsilon"], "mu": grid["mu"]}, "seeds": [1],
             "set": dict(SETTINGS), "threads_per_run": 1}
     results, wall = runner.sweep("phase_diagram_friction", spec)

@@ -21,6 +21,10 @@ if(DEBIAN_PYTHON3)
     COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_runner_resume.py ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
             ${PROJECT_SOURCE_DIR}/repro ${PROJECT_SOURCE_DIR}/scenes)
   set_tests_properties(Repro.RunsContinueWhereTheyStopped PROPERTIES TIMEOUT 600)
+  # Two cases share a simulation: a finished sweep run of the same physics is copied in (no run).
+  add_test(NAME Repro.CasesShareARunOfTheSamePhysics
+    COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_runner_adopt.py ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
+            ${PROJECT_SOURCE_DIR}/repro ${PROJECT_SOURCE_DIR}/scenes)
   # The slower cases (Newmark runs past first self-contact): one test per case, so they run in
   # parallel.
   foreach(case polar_field injection_vs_uniform bending_energy disorder_friction converse)
