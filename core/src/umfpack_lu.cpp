@@ -154,14 +154,20 @@ FactorResult UmfpackLu::factorize(const SparseMatrix& A) {
   return r;
 }
 
-void UmfpackLu::solve(const double* b, double* x) const {
-  if (!valid_) throw Error("LinearSolver::solve: no valid factorization (" + last_failure_ + ")");
-  if (n_ == 0) return;
+bool UmfpackLu::substitute(const char* caller, const double* b, bool refine) const {
+  if (!valid_) throw Error(std::string("LinearSolver::") + caller + ": no valid factorization (" + last_failure_ + ")");
+  if (n_ == 0) return false;
   x_work_.resize(std::size_t(n_));
   double control[UMFPACK_CONTROL], info[UMFPACK_INFO];
   umfpack_di_defaults(control);
+  if (!refine) control[UMFPACK_IRSTEP] = 0;  // a preconditioner: the substitutions only
   const int s = umfpack_di_solve(UMFPACK_A, Ap_.data(), Ai_.data(), Ax_.data(), x_work_.data(), b, numeric_, control, info);
-  if (s != UMFPACK_OK) throw Error("LinearSolver::solve: UMFPACK solve failed: " + status_text(s));
+  if (s != UMFPACK_OK) throw Error(std::string("LinearSolver::") + caller + ": UMFPACK solve failed: " + status_text(s));
+  return true;
+}
+
+void UmfpackLu::solve(const double* b, double* x) const {
+  if (!substitute("solve", b, true)) return;
   // UMFPACK refines iteratively already; a residual still this large means the matrix is
   // numerically singular (as in the Cholesky path, linear_solver.cpp).
   double b_norm = 0.0, r_norm = 0.0;
@@ -177,14 +183,7 @@ void UmfpackLu::solve(const double* b, double* x) const {
 }
 
 void UmfpackLu::apply_inverse(const double* b, double* x) const {
-  if (!valid_) throw Error("LinearSolver::apply_inverse: no valid factorization (" + last_failure_ + ")");
-  if (n_ == 0) return;
-  x_work_.resize(std::size_t(n_));
-  double control[UMFPACK_CONTROL], info[UMFPACK_INFO];
-  umfpack_di_defaults(control);
-  control[UMFPACK_IRSTEP] = 0;  // a preconditioner: the substitutions only
-  const int s = umfpack_di_solve(UMFPACK_A, Ap_.data(), Ai_.data(), Ax_.data(), x_work_.data(), b, numeric_, control, info);
-  if (s != UMFPACK_OK) throw Error("LinearSolver::apply_inverse: UMFPACK solve failed: " + status_text(s));
+  if (!substitute("apply_inverse", b, false)) return;
   std::memcpy(x, x_work_.data(), sizeof(double) * std::size_t(n_));  // x may alias b
 }
 

@@ -26,6 +26,8 @@ class UmfpackLu {
 
  private:
   FactorResult fail(std::string message);
+  // x_work_ = A^-1 b, with UMFPACK's iterative refinement or without; false when n = 0.
+  bool substitute(const char* caller, const double* b, bool refine) const;
   void free_numeric();
 
   void* symbolic_ = nullptr;

@@ -102,24 +102,18 @@ TEST(LinearSolverLu, ReusesTheAnalysisWhileThePatternStays) {
 }
 
 TEST(LinearSolverLu, SolutionMayAliasTheRightHandSide) {
+  // solve() and apply_inverse() (UMFPACK without its iterative refinement, for preconditioners):
+  // both the solution to round-off here.
   const Eigen::MatrixXd M = convection_diffusion(5, 4, 1.0);
   LinearSolver solver(Factorization::LU);
   ASSERT_TRUE(solver.factorize(from_dense_full(M, 1)).ok);
-  Eigen::VectorXd v = random_vector(int(M.rows()), 4);
-  const Eigen::VectorXd ref = M.partialPivLu().solve(v);
-  solver.solve(v.data(), v.data());
-  EXPECT_LT((v - ref).norm(), 1e-12 * ref.norm());
-}
-
-TEST(LinearSolverLu, ApplyInverseSolvesWithoutRefinement) {
-  // UMFPACK with its iterative refinement off: still the solution to round-off here, in place too.
-  const Eigen::MatrixXd M = convection_diffusion(12, 10, 2.5);
-  LinearSolver solver(Factorization::LU);
-  ASSERT_TRUE(solver.factorize(from_dense_full(M, 1)).ok);
-  Eigen::VectorXd v = random_vector(int(M.rows()), 5);
-  const Eigen::VectorXd ref = M.partialPivLu().solve(v);
-  solver.apply_inverse(v.data(), v.data());
-  EXPECT_LT((v - ref).norm(), 1e-12 * ref.norm());
+  for (bool refined : {true, false}) {
+    Eigen::VectorXd v = random_vector(int(M.rows()), 4);
+    const Eigen::VectorXd ref = M.partialPivLu().solve(v);
+    if (refined) solver.solve(v.data(), v.data());
+    else solver.apply_inverse(v.data(), v.data());
+    EXPECT_LT((v - ref).norm(), 1e-12 * ref.norm()) << (refined ? "solve" : "apply_inverse");
+  }
 }
 
 TEST(LinearSolverLu, TakesASymmetricUpperTriangleAndItsDeterminantSign) {
