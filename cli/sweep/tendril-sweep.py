@@ -306,23 +306,45 @@ def hms(s):
 
 
 class Progress:
-    def __init__(self, total, pending):
-        self.total, self.pending, self.done, self.failed = total, pending, 0, 0
+    """The sweep's progress line. Runs in progress count by the fraction their progress.json
+    reports (each `tendril run` writes it every 10 s), so the ETA moves while a long run does,
+    and a sweep that prints to a file (no terminal) writes the line every `every` seconds too,
+    not only when a run ends."""
+
+    def __init__(self, runner, total, pending, every):
+        self.runner, self.total, self.pending, self.done, self.failed = runner, total, pending, 0, 0
         self.start = time.time()
+        self.every, self.last_line = every, self.start
         self.tty = sys.stderr.isatty()
+
+    def fractions(self, running):
+        out = []
+        for name in running:
+            f = (read_json(os.path.join(self.runner.folder(name), "progress.json")) or {}).get("fraction")
+            out.append(min(max(float(f), 0.0), 1.0) if isinstance(f, (int, float)) else 0.0)
+        return out
 
     def update(self, running, status=None, name=None):
         if status is not None:
             self.done += 1
             self.failed += status == "failed"
-        elapsed = time.time() - self.start
-        eta = "?" if self.done == 0 else hms(elapsed / self.done * (self.pending - self.done))
-        line = "sweep: %d/%d done (%d failed), %d running, %s elapsed, ETA %s" % (
-            self.total - self.pending + self.done, self.total, self.failed, running, hms(elapsed), eta)
+        now = time.time()
+        elapsed = now - self.start
+        parts = self.fractions(running)
+        units = self.done + sum(parts)  # runs' worth of work done since this sweep started
+        eta = "?" if units <= 0 else hms(elapsed / units * (self.pending - units))
+        line = "sweep: %d/%d done (%d failed), %d running%s, %s elapsed, ETA %s" % (
+            self.total - self.pending + self.done, self.total, self.failed, len(running),
+            " (%s)" % ", ".join("%d %%" % round(100 * f) for f in parts) if parts else "", hms(elapsed), eta)
         if self.tty:
             sys.stderr.write("\r\033[K" + line)
         elif status is not None:
             sys.stderr.write(line + ("  [%s: %s]" % (name, status)) + "\n")
+        elif now - self.last_line >= self.every:
+            sys.stderr.write(line + "\n")
+        else:
+            return
+        self.last_line = now
         sys.stderr.flush()
 
     def finish(self):
@@ -330,8 +352,8 @@ class Progress:
             sys.stderr.write("\n")
 
 
-def run_pool(runner, pending, workers, total):
-    progress = Progress(total, len(pending))
+def run_pool(runner, pending, workers, total, progress_every=600.0):
+    progress = Progress(runner, total, len(pending), progress_every)
     queue = list(pending)
     running = []
     lock = threading.Lock()
@@ -350,10 +372,10 @@ def run_pool(runner, pending, workers, total):
             results[name] = status
             running.remove(name)
             if status != "interrupted":
-                progress.update(len(running), status, name)
+                progress.update(running, status, name)
             cond.notify()
 
-    progress.update(0)
+    progress.update([])
     with cond:
         while (queue or running):
             while queue and len(running) < workers and not runner.stopping:
@@ -362,7 +384,8 @@ def run_pool(runner, pending, workers, total):
                 threading.Thread(target=work, args=(name, values), daemon=True).start()
             if runner.stopping and not running:
                 break
-            cond.wait(1.0)
+            cond.wait(min(1.0, progress_every))
+            progress.update(list(running))
     progress.finish()
     return results
 
@@ -465,6 +488,8 @@ def main(argv):
     ap.add_argument("--shards", type=int, default=0, help="with --slurm: array tasks (default: one per run)")
     ap.add_argument("--shard", help="I/N: run only shard I (0-based) of N")
     ap.add_argument("--retry-failed", action="store_true", help="run failed runs again")
+    ap.add_argument("--progress-every", type=float, default=600.0, metavar="SECONDS",
+                    help="without a terminal: a progress line this often as well as when a run ends (default 600)")
     ap.add_argument("--tendril", default=os.path.join(os.path.dirname(os.path.realpath(__file__)), "tendril"),
                     help="the tendril program (default: next to this one)")
     a = ap.parse_args(argv)
@@ -472,6 +497,8 @@ def main(argv):
         sweep = Sweep(a.sweep)
         if a.workers is not None and a.workers < 1:
             raise InputError("--workers must be >= 1")
+        if not a.progress_every > 0:
+            raise InputError("--progress-every must be > 0 seconds")
         shard = None
         if a.shard:
             try:
@@ -504,7 +531,7 @@ def main(argv):
             len(mine), "" if shard is None else " in shard %d/%d" % shard, len(pending), sweep.output), file=sys.stderr)
         for s in (signal.SIGINT, signal.SIGTERM):
             signal.signal(s, lambda signum, frame: runner.stop(signum))
-        run_pool(runner, pending, a.workers or sweep.workers or default_workers(sweep), len(mine))
+        run_pool(runner, pending, a.workers or sweep.workers or default_workers(sweep), len(mine), a.progress_every)
         if runner.stopping:
             print("tendril sweep: interrupted; run the same command to continue", file=sys.stderr)
             return 130

@@ -71,9 +71,13 @@ class RunImpl final : public Run {
       }
     }
     progress(info);
+    progress_file(info);
   }
 
-  void set_progress(double f) override { fraction_ = f; }
+  void set_progress(double f) override {
+    fraction_ = f;
+    if (fraction_start_ < 0 && f > 0) fraction_start_ = f, fraction_start_time_ = elapsed();  // a resumed run's start
+  }
 
   void log(const std::string& line) override {
     clear_progress();
@@ -118,7 +122,7 @@ class RunImpl final : public Run {
     const double now = elapsed();
     std::ostringstream line;
     line << "t=" << format_number(info.time, 6) << " step " << info.step << " dt=" << format_number(info.dt, 3) << " newton " << info.newton_iterations;
-    if (fraction_ > 0 && fraction_ <= 1) line << " " << int(100 * fraction_) << "% ETA " << duration(now * (1 - fraction_) / fraction_);
+    if (fraction_ > 0 && fraction_ <= 1) line << " " << int(100 * fraction_) << "% ETA " << duration(eta_s(now));
     if (terminal_) {
       if (now - last_print_ < 0.1 && !info.final) return;
       std::string s = line.str();
@@ -130,6 +134,30 @@ class RunImpl final : public Run {
       std::cerr << "[" << format_number(now, 4) << " s] " << line.str() << std::endl;
     }
     last_print_ = now;
+  }
+  // Seconds to the end at this leg's pace (a resumed run counts from where it resumed); < 0: unknown.
+  double eta_s(double now) const {
+    if (!(fraction_ > fraction_start_ && fraction_start_ >= 0 && fraction_ <= 1)) return -1;
+    return (now - fraction_start_time_) * (1 - fraction_) / (fraction_ - fraction_start_);
+  }
+  // progress.json in the output folder, every 10 s and at the last step, also with --quiet: what
+  // a sweep or a batch script reads of a run that prints nothing. Best effort: a run does not
+  // fail for its progress note (its outputs report a full disk).
+  void progress_file(const StepInfo& info) {
+    if (scene_.output_dir.empty()) return;
+    const double now = elapsed();
+    if (now - last_progress_file_ < 10.0 && !info.final) return;
+    last_progress_file_ = now;
+    const double eta = eta_s(now);
+    std::ostringstream j;
+    j << "{\"step\": " << info.step << ", \"time\": " << format_double(info.time)
+      << ", \"fraction\": " << format_double(fraction_ >= 0 && fraction_ <= 1 ? fraction_ : 0.0)
+      << ", \"elapsed_s\": " << format_double(now) << ", \"eta_s\": " << (eta >= 0 ? format_double(eta) : "null")
+      << ", \"final\": " << (info.final ? "true" : "false") << "}\n";
+    try {
+      write_file_atomic(scene_.output_dir + "/progress.json", j.str(), /*durable=*/false);
+    } catch (const std::exception&) {
+    }
   }
   void clear_progress() {
     if (shown_) std::cerr << "\r" << std::string(width_, ' ') << "\r" << std::flush;
@@ -147,7 +175,8 @@ class RunImpl final : public Run {
   bool have_last_ = false;
   std::vector<int> last_observed_;
   int first_step_ = -1;  // of the first step_accepted call: 0, or where a resumed run began
-  double fraction_ = 0, last_print_ = -1e9;
+  double fraction_ = 0, last_print_ = -1e9, last_progress_file_ = -1e9;
+  double fraction_start_ = -1, fraction_start_time_ = 0;
   std::size_t width_ = 0;
   bool shown_ = false;
 };

@@ -203,8 +203,8 @@ void NewmarkIntegrator::run(Run& run) {
     reason = stop.reason(run, model.state().t, accepted);
     info.final = !reason.empty();
     energy_row(info, r.error);
+    run.set_progress(info.final ? 1.0 : stop.progress(t0, model.state().t, accepted));  // before: the progress line and file show this step
     run.step_accepted(info);
-    run.set_progress(info.final ? 1.0 : stop.progress(t0, model.state().t, accepted));
     if (!info.final && periodic.due(accepted)) {
       run.flush_observers();  // the files hold every row up to the checkpoint
       periodic.write(checkpoint(), model, accepted);

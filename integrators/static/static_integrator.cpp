@@ -259,8 +259,8 @@ void StaticIntegrator::run(Run& run) {
                                                   : nullptr;
     info.final = stop != nullptr;
     if (stop) stats.stop_reason = stop;
+    run.set_progress(info.final ? 1.0 : progress());  // before: the progress line and file show this step
     run.step_accepted(info);
-    run.set_progress(info.final ? 1.0 : progress());
     size.after_success(r.iterations);
   }
 }

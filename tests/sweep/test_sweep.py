@@ -169,6 +169,23 @@ class SweepTest(unittest.TestCase):
         self.assertEqual(a["steps"], b["steps"])
         self.assertEqual(a["energy.total"], b["energy.total"])  # a resumed run reproduces it to the bit
 
+    def test_progress_lines_follow_the_runs(self):
+        # Each run notes its progress in progress.json (fraction of its run, ETA), which the
+        # sweep's progress line reads; without a terminal the line comes every --progress-every
+        # seconds too, not only when a run ends.
+        self.write("bar.yaml", DYNAMIC_BAR.replace("t_end: 2.0e-3", "t_end: 8.0"))
+        sweep = self.write("sweep.yaml", "scene: bar.yaml\noutput: out\ngrid: {F: [1000]}\n")
+        status, out = self.sweep(sweep, "--progress-every", "0.05")
+        self.assertEqual(status, 0, out)
+        periodic = [l for l in out.splitlines() if l.startswith("sweep: 0/1 done") and "1 running (" in l]
+        self.assertGreaterEqual(len(periodic), 2, out)
+        self.assertRegex(periodic[-1], r"1 running \(\d+ %\)")
+        note = json.loads(read(os.path.join(self.dir, "out", "runs", "F=1000", "progress.json")))
+        self.assertEqual(note["fraction"], 1)
+        self.assertTrue(note["final"])
+        self.assertEqual(note["step"], 800000)
+        self.assertEqual(self.sweep(sweep, "--progress-every", "0")[0], 2)
+
     def test_shards_gather_into_the_table_of_the_local_run(self):
         sweep = self.bar_sweep()
         self.assertEqual(self.sweep(sweep)[0], 0)
