@@ -20,7 +20,7 @@ import os
 import sys
 import time
 
-from sheet_price_list import at_l, first_self_contact, run_template, write_context, write_csv
+from sheet_price_list import at_l, first_self_contact, run_template, save_figure, write_context, write_csv
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
@@ -77,10 +77,7 @@ def plot(rows, path):
         ax.set_ylabel("|U_b / U_b,ref - 1| at l = %s" % rows[0]["l_fix"])
         ax.grid(True, which="both", alpha=0.3)
     fig.suptitle("ring in the rigid sphere with friction: error against wall time", fontsize=10)
-    fig.tight_layout()
-    tmp = path + ".tmp.png"
-    fig.savefig(tmp, dpi=120)
-    os.replace(tmp, path)
+    save_figure(fig, path)
 
 
 def main():

@@ -159,6 +159,11 @@ def plot(rows, path):
         ax.set_ylabel(label)
         ax.grid(True, which="both", alpha=0.3)
     fig.suptitle("ring in the paper's sheet: error at l = %s against wall time" % rows[0]["l_fix"])
+    save_figure(fig, path)
+
+
+def save_figure(fig, path):
+    """Lays out and writes a picture atomically (through a temporary file beside it)."""
     fig.tight_layout()
     tmp = path + ".tmp.png"
     fig.savefig(tmp, dpi=120)
