@@ -178,6 +178,7 @@ void NewmarkStep::residual(std::vector<double>& r, double& scale) {
 }
 
 void NewmarkStep::build_effective(SparseMatrix& S) {
+  ScopedTimer timer(sys_.timers(), "assembly");  // the matrix the iteration solves is assembled work
   const SparseMatrix& K = sys_.tangent();
   if (S.pattern_id != K.pattern_id) S = K;
   S.value = K.value;
@@ -286,7 +287,11 @@ bool NewmarkStep::krylov_solve(const std::vector<double>& r, std::vector<double>
   if (!factor_valid_ || factor_n_ != n) return false;
   build_effective(effective_);
   const GmresResult g = preconditioned_gmres(
-      n, [&](const double* x, double* y) { effective_.multiply(x, y); },
+      n,
+      [&](const double* x, double* y) {
+        ScopedTimer timer(sys_.timers(), "krylov");  // GMRES's products; its substitutions are "solve"
+        effective_.multiply(x, y);
+      },
       [&](const double* x, double* y) { sys_.apply_inverse(x, y); }, r, d, s_.krylov_tolerance,
       s_.krylov_max_iterations);
   krylov_iterations_ += g.iterations;

@@ -15,6 +15,7 @@ epsilon does not rise with gamma. The picture is phase_diagram.png beside the ta
 """
 import math
 import os
+import textwrap
 
 from .common import number, print_table
 
@@ -132,7 +133,7 @@ def draw(grid, brackets, coeffs, path, title, ylabel="gamma = (R / h)^2", ylog=T
         ax.set_yscale("log")
     ax.set_xlabel("epsilon = E_f / E_s")
     ax.set_ylabel(ylabel)
-    ax.set_title(title, fontsize=9)
+    ax.set_title(textwrap.fill(title, 70), fontsize=9)  # the long titles ran off the figure
     ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.02, 1))
     fig.tight_layout()
     tmp = path + ".tmp%d.png" % os.getpid()

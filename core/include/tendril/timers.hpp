@@ -1,5 +1,6 @@
 #pragma once
-// Wall time by phase (assembly, factorization, solve, contact, output), for the summary.
+// Wall time by phase (assembly, factorization, solve, contact, output; newmark's krylov adds
+// "krylov", its GMRES products), for the summary.
 #include <chrono>
 #include <map>
 #include <string>
