@@ -34,7 +34,8 @@ PairSelection pair_selection(const Params& p) {
 HertzCoulomb::HertzCoulomb(const InteractionArgs& a) : bodies_(a.bodies), geometry_(a.bodies) {
   const Params& p = a.params;
   material_ = contact_law::body_materials(p, bodies_);  // the scene's, else the elements'
-  mu_ = {p.real("friction.mu_s"), p.has("friction.mu_d") ? p.real("friction.mu_d") : 0.9 * p.real("friction.mu_s")};
+  mu_ = {p.real("friction.mu_s"), p.has("friction.mu_d") ? p.real("friction.mu_d") : 0.9 * p.real("friction.mu_s"),
+         p.boolean("friction.latch_slip")};
   if (mu_.mu_d > mu_.mu_s) throw InputError(p.where("friction.mu_d"), "friction.mu_d must not exceed friction.mu_s");
   tangent_ = p.string("friction.tangent") == "exact" ? FrictionTangent::exact : FrictionTangent::lagged;
   if (p.has("damping.restitution") && p.has("damping.coefficient"))
@@ -463,7 +464,7 @@ void HertzCoulomb::evaluate(const StateView& s, LocalSink& sink) {
   const std::vector<Vec3> vel = vertex_velocities(s);
   std::vector<double> f, K;
   for (int g = 0; g < int(candidates_.size()); ++g) {
-    const Candidate& c = candidates_[g];
+    Candidate& c = candidates_[g];
     Vec3 xv[max_pair_vertices], vv[max_pair_vertices];
     for (int k = 0; k < c.nv; ++k) xv[k] = x[c.vertices[k]], vv[k] = vel.empty() ? Vec3::Zero() : vel[c.vertices[k]];
     Sections sec;
@@ -471,6 +472,7 @@ void HertzCoulomb::evaluate(const StateView& s, LocalSink& sink) {
         evaluate_pair(c.type, c.law, c.lag, c.history, xv, vel.empty() ? nullptr : vv, tangent_, sections_at(c, s, sec));
     if (!r.active && !r.friction_evaluated) continue;
     if (!uncounted_) friction_evaluations_ += r.friction_evaluated;
+    if (r.friction_evaluated) c.history = contact_law::slip_latched(mu_, c.history, r.friction.slipping);
     // Internal force g = dE/dq = -(vertex force); tangent K = dg/dq = stiffness.
     const Eigen::VectorXd grad = -r.force;
     // Implicit dynamics moves the velocities with the positions (dv/dx = gamma/(beta h)): the

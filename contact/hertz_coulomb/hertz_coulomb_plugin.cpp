@@ -20,6 +20,8 @@ void register_types(tendril::Registry& r) {
   s.boolean("pairs.sheet_sheet", "search sheet-triangle pairs (between sheets and self contact)").optional();
   s.real("friction.mu_s", "-", "static Coulomb coefficient; 0 runs no friction").at_least(0).defaults(0.0);
   s.real("friction.mu_d", "-", "dynamic Coulomb coefficient (default 0.9 mu_s)").at_least(0).optional();
+  s.boolean("friction.latch_slip", "a contact that slips in an iteration of a step slides (mu_d) for the rest of it; "
+                                   "false: Newton may cycle at the static limit (contact/law/README.md)").defaults(true);
   s.string("friction.tangent", "lagged (symmetric, default) or exact (non-symmetric, needs solver lu)").one_of({"lagged", "exact"}).defaults(std::string("lagged"));
   s.real("damping.restitution", "-", "Kelvin–Voigt dashpot set by a restitution coefficient in (0, 1]").greater_than(0).at_most(1).optional();
   s.real("damping.coefficient", "N s/m", "Kelvin–Voigt linear dashpot coefficient").at_least(0).optional();

@@ -34,7 +34,8 @@ RigidCavity::RigidCavity(const InteractionArgs& a) : bodies_(a.bodies) {
   }
   scale_ = p.time_function("radius_scale");
 
-  mu_ = {p.real("friction.mu_s"), p.has("friction.mu_d") ? p.real("friction.mu_d") : 0.9 * p.real("friction.mu_s")};
+  mu_ = {p.real("friction.mu_s"), p.has("friction.mu_d") ? p.real("friction.mu_d") : 0.9 * p.real("friction.mu_s"),
+         p.boolean("friction.latch_slip")};
   if (mu_.mu_d > mu_.mu_s) throw InputError(p.where("friction.mu_d"), "friction.mu_d must not exceed friction.mu_s");
   if (p.has("damping.restitution") && p.has("damping.coefficient"))
     throw InputError(p.where("damping.coefficient"), "give either damping.restitution or damping.coefficient");
@@ -201,6 +202,7 @@ void RigidCavity::evaluate(const StateView& s, LocalSink& sink) {
     const PointResult r = result_at(s, g);
     if (!r.active && !r.friction_evaluated) continue;
     if (!uncounted_) friction_evaluations_ += r.friction_evaluated;
+    if (r.friction_evaluated) history_[g] = contact_law::slip_latched(mu_, history_[g], r.friction.slipping);
     const int* nodes = groups_.group(g);
     const int count = groups_.group_size(g);
     const std::vector<double>& w = weights_[g];

@@ -29,6 +29,11 @@ using Mat3 = Eigen::Matrix3d;
 struct FrictionCoefficients {
   double mu_s = 0;
   double mu_d = 0;
+  // A contact that slips in one iteration of a step is sliding for the rest of that step: its
+  // limit is then mu_d F_n, at which stick and slip give the same force. Without the latch the
+  // static limit mu_s F_n meets the lower sliding force mu_d F_n at a jump, and Newton cycles
+  // between stick and slip there (README, "Friction"). The users apply it (slip_latched).
+  bool latch_slip = true;
   static FrictionCoefficients from_static(double mu_s, double ratio = 0.9) { return {mu_s, ratio * mu_s}; }
 };
 
@@ -37,6 +42,14 @@ struct FrictionHistory {
   Vec3 anchor = Vec3::Zero();
   bool sliding = false;  // slipped in the last accepted step: mu_d applies
 };
+
+// The step's history after an evaluation whose update slipped: sliding from then on (the
+// anchor stays the step's), when the coefficients latch; otherwise the history as it was.
+inline FrictionHistory slip_latched(const FrictionCoefficients& mu, const FrictionHistory& h, bool slipped) {
+  FrictionHistory out = h;
+  if (mu.latch_slip && slipped) out.sliding = true;
+  return out;
+}
 
 // A new contact starts stuck at its current relative position.
 inline FrictionHistory new_contact(const Vec3& x) { return {x, false}; }
