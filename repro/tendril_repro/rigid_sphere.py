@@ -108,50 +108,59 @@ def plot_bending_energy(ref, op, lstar, sigma, path, rho, low, high):
     plt.close(fig)
 
 
+# Fig. 4a's sizes. With friction D follows the path each realization takes (stick or slip,
+# contact by contact), and at 64 elements it spreads widely between seeds (0.25-0.91 at mu = 1,
+# l = 2.5): the statistics need seeds. The paper has 6-10 realizations at l = 10; the full size
+# is at its l, on 128 elements (each turn of the coil about 12 elements at l = 10; a frictional
+# run there took 7 min on one core).
+DISORDER_SIZES = {
+    "quick": {"mu": [0.0, 1.0], "seeds": [1, 2, 3, 4], "resolution": 64, "l_end": 2.5},
+    "full": {"mu": [0.0, 0.3, 0.6, 1.0], "seeds": [1, 2, 3, 4], "resolution": 128, "l_end": 10},
+}
+
+
 def disorder_friction(runner, size, out):
     """Fig. 4a: turning disorder D against friction mu in a rigid sphere, several realizations.
 
     The paper (Fig. 4a, at l = 10, 6-10 realizations): D ~ 0 in the spiral phase at low mu, clearly
     positive in the classical phase, the transition near mu ~ 0.5. Ours: D of the last state of
     runs at sigma = 20 with wall and self friction mu_s = mu, mu_d = 0.9 mu, one per seed, mean and
-    standard error per mu, at a reduced l (l = 10 is out of reach here: repro/README.md). Reproduced
-    when the lowest mu is ordered (mean D below the classifier's 0.2) and the highest is clearly
-    more disordered: mean D(high) - mean D(low) > 0.2 and > 2 combined standard errors.
+    standard error per mu, from one sweep (DISORDER_SIZES: the full size at the paper's l = 10).
+    Reproduced when the lowest mu is ordered (mean D below the classifier's 0.2) and the highest is
+    clearly more disordered: mean D(high) - mean D(low) > 0.2 and > 2 combined standard errors.
     """
-    quick = size == "quick"
-    mus = [0.0, 1.0] if quick else [0.0, 0.3, 0.6, 1.0]
-    # With friction D follows the path each realization takes (stick or slip, contact by
-    # contact), and at 64 elements it spreads widely between seeds (0.25-0.91 at mu = 1, l = 2.5):
-    # the statistics need seeds more than resolution. The paper has 6-10 realizations.
-    seeds = [1, 2, 3, 4] if quick else [1, 2, 3, 4, 5, 6]
-    settings = {"resolution": 64, "l_end": 2.5} if quick else {"resolution": 64, "l_end": 3}
+    grid = DISORDER_SIZES[size]
+    settings = {"sigma": 20, "resolution": grid["resolution"], "l_end": grid["l_end"]}
+    # Only the last state is used: observe every 50th step (the files are rewritten as they
+    # grow, which took a quarter of a frictional run's 50,000 steps).
+    settings.update({"observers.%d.every" % i: 50 for i in range(3)})
+    spec = {"scene": CONTACT_SCENE, "grid": {"mu": grid["mu"]}, "seeds": grid["seeds"], "set": settings,
+            "threads_per_run": 1}
+    results, wall = runner.sweep("disorder_friction_%s" % size, spec)
     rows, stats = [], {}
-    for mu in mus:
-        values, walls, reached = [], [], True
-        for seed in seeds:
-            # Only the last state is used: observe every 50th step (the files are rewritten as
-            # they grow, which took a quarter of a frictional run's 50,000 steps).
-            run_dir, wall = runner.run("disorder_mu%g_seed%d" % (mu, seed), CONTACT_SCENE,
-                                       dict(settings, sigma=20, mu=mu, seed=seed,
-                                            **{"observers.%d.every" % i: 50 for i in range(3)}))
-            op, complete = grown_to(run_dir, settings["l_end"])
-            reached &= complete
-            values.append(number(op[-1].get("turning_disorder")) if op else math.nan)
-            walls.append(wall)
+    for mu in grid["mu"]:
+        runs = sorted((r for r in results if number(r.get("mu")) == mu), key=lambda r: number(r.get("seed")))
+        values = [number(r.get("order_parameters.last.turning_disorder")) for r in runs]
+        # Finished, and grown to l_end: the length may fall short of the growth by the axial
+        # compression (2 % in a ring stuck to the wall by friction).
+        reached = len(runs) == len(grid["seeds"]) and all(
+            r.get("status") == "finished" and number(r.get("order_parameters.last.l")) >= 0.9 * grid["l_end"]
+            for r in runs)
         n = len(values)
-        mean = sum(values) / n
+        mean = sum(values) / n if n else math.nan
         se = math.sqrt(sum((v - mean) ** 2 for v in values) / (n - 1) / n) if n > 1 else math.nan
         stats[mu] = (mean, se, reached)
+        walls = sum(number(r.get("wall_time.total")) for r in runs)
         rows.append(["%g" % mu, "spiral (D ~ 0)" if mu < 0.5 else "classical (D > 0)", "%.3f" % mean, "%.3f" % se,
-                     " ".join("%.3f" % v for v in values), "%.0f s" % sum(walls), "yes" if reached else "NO"])
-    (lo, lo_se, lo_ok), (hi, hi_se, hi_ok) = stats[mus[0]], stats[mus[-1]]
+                     " ".join("%.3f" % v for v in values), "%.0f s" % walls, "yes" if reached else "NO"])
+    (lo, lo_se, lo_ok), (hi, hi_se, hi_ok) = stats[grid["mu"][0]], stats[grid["mu"][-1]]
     gap = hi - lo
     ok = lo_ok and hi_ok and lo < 0.2 and gap > 0.2 and gap > 2 * math.hypot(lo_se, hi_se)
     print_table("Fig. 4a: turning disorder D against mu, rigid sphere (epsilon -> 0), sigma = 20, %d elements, "
                 "l = %g (paper: l = 10), %d seeds (paper: spiral at low mu, classical above mu ~ 0.5); "
-                "D(mu = %g) - D(mu = %g) = %.3f, 2 SE = %.3f: %s"
-                % (settings["resolution"], settings["l_end"], len(seeds), mus[-1], mus[0], gap,
-                   2 * math.hypot(lo_se, hi_se), "ordered below, disordered above" if ok else "NOT separated"),
+                "D(mu = %g) - D(mu = %g) = %.3f, 2 SE = %.3f: %s (sweep %.0f s)"
+                % (grid["resolution"], grid["l_end"], len(grid["seeds"]), grid["mu"][-1], grid["mu"][0], gap,
+                   2 * math.hypot(lo_se, hi_se), "ordered below, disordered above" if ok else "NOT separated", wall),
                 ["mu", "paper", "mean D", "SE", "runs", "wall", "reached l"], rows,
                 os.path.join(out, "disorder_friction.csv"))
     return ok
