@@ -15,5 +15,6 @@ using contact_law::FrictionLag;
 using contact_law::FrictionResult;
 using contact_law::new_contact;
 using contact_law::NormalOfDistance;
+using contact_law::slip_latched;
 
 }  // namespace tendril::hertz_coulomb

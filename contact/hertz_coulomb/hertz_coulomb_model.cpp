@@ -472,7 +472,7 @@ void HertzCoulomb::evaluate(const StateView& s, LocalSink& sink) {
         evaluate_pair(c.type, c.law, c.lag, c.history, xv, vel.empty() ? nullptr : vv, tangent_, sections_at(c, s, sec));
     if (!r.active && !r.friction_evaluated) continue;
     if (!uncounted_) friction_evaluations_ += r.friction_evaluated;
-    if (r.friction_evaluated) c.history = contact_law::slip_latched(mu_, c.history, r.friction.slipping);
+    if (r.friction_evaluated) c.history = slip_latched(mu_, c.history, r.friction.slipping);
     // Internal force g = dE/dq = -(vertex force); tangent K = dg/dq = stiffness.
     const Eigen::VectorXd grad = -r.force;
     // Implicit dynamics moves the velocities with the positions (dv/dx = gamma/(beta h)): the

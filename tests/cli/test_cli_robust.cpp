@@ -474,4 +474,34 @@ TEST_F(Robust, PluginFoldersWritableByOthersAreRefused) {
   EXPECT_EQ(tendril("plugins", "TENDRIL_PLUGIN_PATH='" + open_dir.string() + "'").status, 0);
 }
 
+// Strong friction (mu = 1) against the wall and between the ring's parts, with the static
+// limit above the sliding one (mu_d = 0.9 mu_s): a contact that slips in one Newton iteration
+// slides on for the rest of the step (contact/law README, "a slip latches"). Without the latch
+// the iterations cycle between stick and slip at the static limit's jump, and the steps shrink
+// until they pass it (64 elements to l = 3: 4379 steps, 620 rejected, against 981 and 97).
+TEST_F(Robust, StrongFrictionDoesNotCycleNewtonAtTheStaticLimit) {
+  const std::string scene = TENDRIL_SOURCE_DIR "/scenes/paper/ring_in_rigid_sphere_contact.yaml";
+  const std::string settings = " --quiet --set resolution=64 --set l_end=3 --set mu=1";
+  auto count = [](const std::string& json, const std::string& key) {
+    std::smatch m;
+    return std::regex_search(json, m, std::regex("\"" + key + "\": ([0-9]+)")) ? std::stod(m[1]) : -1.0;
+  };
+  const fs::path latched = dir_ / "latched", cycling = dir_ / "cycling";
+  Result r = tendril("run '" + scene + "' --out '" + latched.string() + "'" + settings);
+  ASSERT_EQ(r.status, 0) << r.output;
+  r = tendril("run '" + scene + "' --out '" + cycling.string() + "'" + settings +
+              " --set interactions.0.friction.latch_slip=false --set interactions.1.friction.latch_slip=false");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string a = read(latched / "summary.json"), b = read(cycling / "summary.json");
+  ASSERT_GT(count(a, "steps"), 0) << a;
+  ASSERT_GT(count(b, "steps"), 0) << b;
+  EXPECT_LT(count(a, "steps"), 0.5 * count(b, "steps")) << a << b;
+  EXPECT_LT(count(a, "rejected_steps"), 0.5 * count(b, "rejected_steps")) << a << b;
+  // The latched run grew to l = 3 (exit 0) with the ring trapped disordered, the classical
+  // side of Fig. 4a.
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(a, m, std::regex("\"turning_disorder\": ([0-9.eE+-]+)"))) << a;
+  EXPECT_GT(std::stod(m[1]), 0.2) << a;
+}
+
 }  // namespace

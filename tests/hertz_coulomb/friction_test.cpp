@@ -124,3 +124,34 @@ TEST(Friction, ExactTangentMatchesDifferences) {
     }
   }
 }
+
+// Within a step a contact that slipped once slides on (contact/law README, "a slip latches"):
+// between mu_d F_n and mu_s F_n a latched contact slips at mu_d F_n where the step's history
+// would stick it at the spring's force. So across the latched limit the force is continuous,
+// and at the static limit of the unlatched law it jumps by (mu_s - mu_d) F_n.
+TEST(Friction, ASlipLatchesForTheRestOfTheStep) {
+  const double fn = 2.0, kt = 100.0;  // limits: |u| = 0.01 (mu_s), 0.009 (mu_d)
+  const hc::FrictionHistory begin = hc::new_contact(Vec3::Zero());
+  const auto past = hc::friction_lagged(mu, lag(fn, kt), begin, Vec3(0.012, 0, 0));
+  ASSERT_TRUE(past.slipping);
+  const hc::FrictionHistory latched = hc::slip_latched(mu, begin, past.slipping);
+  EXPECT_TRUE(latched.sliding);
+  EXPECT_EQ(latched.anchor, begin.anchor);  // the step's anchor: the trial is not committed
+  // Back between the limits (|u| = 0.0095): the step's history sticks, the latched one slides.
+  const Vec3 between(0.0095, 0, 0);
+  const auto stuck = hc::friction_lagged(mu, lag(fn, kt), begin, between);
+  const auto sliding = hc::friction_lagged(mu, lag(fn, kt), latched, between);
+  EXPECT_FALSE(stuck.slipping);
+  EXPECT_NEAR(stuck.force.x(), -kt * 0.0095, 1e-14);
+  EXPECT_TRUE(sliding.slipping);
+  EXPECT_NEAR(sliding.force.x(), -mu.mu_d * fn, 1e-14);
+  // The jumps across each law's limit, 1e-9 either side of it.
+  auto force_at = [&](const hc::FrictionHistory& h, double u) { return hc::friction_lagged(mu, lag(fn, kt), h, Vec3(u, 0, 0)).force.x(); };
+  EXPECT_NEAR(force_at(begin, 0.01 - 1e-9) - force_at(begin, 0.01 + 1e-9), -(mu.mu_s - mu.mu_d) * fn, 1e-6);
+  EXPECT_NEAR(force_at(latched, 0.009 - 1e-9) - force_at(latched, 0.009 + 1e-9), 0.0, 1e-6);
+  // A stuck update latches nothing; with latch_slip off nothing latches.
+  EXPECT_FALSE(hc::slip_latched(mu, begin, false).sliding);
+  hc::FrictionCoefficients unlatched = mu;
+  unlatched.latch_slip = false;
+  EXPECT_FALSE(hc::slip_latched(unlatched, begin, true).sliding);
+}
