@@ -111,8 +111,8 @@ def plot_bending_energy(ref, op, lstar, sigma, path, rho, low, high):
 # Fig. 4a's sizes. With friction D follows the path each realization takes (stick or slip,
 # contact by contact), and at 64 elements it spreads widely between seeds (0.25-0.91 at mu = 1,
 # l = 2.5): the statistics need seeds. The paper has 6-10 realizations at l = 10; the full size
-# is at its l, on 128 elements (each turn of the coil about 12 elements at l = 10; a frictional
-# run there took 7 min on one core).
+# is at its l, on 128 elements (each turn of the coil about 12 elements at l = 10; the 16 runs
+# took 37 min with two workers, repro/README.md).
 DISORDER_SIZES = {
     "quick": {"mu": [0.0, 1.0], "seeds": [1, 2, 3, 4], "resolution": 64, "l_end": 2.5},
     "full": {"mu": [0.0, 0.3, 0.6, 1.0], "seeds": [1, 2, 3, 4], "resolution": 128, "l_end": 10},
