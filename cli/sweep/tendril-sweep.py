@@ -137,6 +137,17 @@ class Sweep:
             self.problem(["seeds"], "expected a count (3 means seeds 1, 2, 3) or a list of integers")
             self.seeds = [None]
         self.seed_parameter = str(d.get("seed_parameter", "seed"))
+        if self.seeds != [None]:
+            # seeds would overwrite the value and the runs it names would silently fold into one.
+            for name, _ in self.axes:
+                if name == self.seed_parameter:
+                    self.problem(["grid", name], "'%s' is the seed parameter, which seeds sets; "
+                                 "give its values in seeds, or drop seeds" % name)
+            for i, point in enumerate(self.points):
+                if self.seed_parameter in point:
+                    self.problem(["list", str(i), self.seed_parameter],
+                                 "'%s' is the seed parameter, which seeds sets; give its values in "
+                                 "seeds, or drop seeds" % self.seed_parameter)
         self.fixed = d.get("set") or {}
         if not isinstance(self.fixed, dict):
             self.problem(["set"], "expected a map of key.path: value (as --set)")

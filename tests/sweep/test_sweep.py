@@ -224,6 +224,12 @@ class SweepTest(unittest.TestCase):
         self.assertIn("s2.yaml:2 (grid.A): expected a non-empty list", out)
         status, out = self.sweep(self.bar_sweep(), "--shard", "2/2")
         self.assertEqual(status, 2, out)
+        # A seed given in a list point beside seeds would be overwritten, folding the runs.
+        sweep = self.bar_sweep("list:\n  - {seed: 1}\n  - {seed: 2}\nseeds: 3\n")
+        status, out = self.sweep(sweep, "--list")
+        self.assertEqual(status, 2, out)
+        self.assertIn("sweep.yaml:7 (list.0.seed): 'seed' is the seed parameter, which seeds sets", out)
+        self.assertIn("sweep.yaml:8 (list.1.seed)", out)
 
 
 if __name__ == "__main__":
