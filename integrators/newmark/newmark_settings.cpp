@@ -63,11 +63,11 @@ Schema newmark_schema() {
   s.integer("desired_iterations", "Newton iterations per step above which adaptive steps stop growing")
       .defaults(std::int64_t(4))
       .at_least(1);
-  s.string("indefinite", "when the effective tangent is not positive definite: ldlt (switch the solver to "
-                         "LDL^T until a factorization finds it definite again) or reject (reject the step and retry with a "
-                         "smaller dt)")
+  s.string("indefinite", "when the effective tangent is not positive definite: reject (reject the step and retry "
+                         "with a smaller dt, so that an instability is followed, not damped out: docs/dynamics.md) or ldlt "
+                         "(switch the solver to LDL^T until a factorization finds it definite again)")
       .one_of({"ldlt", "reject"})
-      .defaults(std::string("ldlt"));
+      .defaults(std::string("reject"));
   s.boolean("line_search", "halve a Newton correction that raised the residual (up to 4 times) before "
                            "iterating on: contacts flipping between iterates otherwise make Newton cycle").defaults(true);
   s.boolean("log_newton", "log the residual of every Newton iteration (to study convergence)").defaults(false);

@@ -34,7 +34,7 @@ struct NewmarkSettings {
   // How a rotation error enters the error norm: in rad (radians, default) or as the
   // displacement at the node's radius of gyration (gyration).
   enum class RotationError { Gyration, Radians } rotation_error = RotationError::Radians;
-  bool indefinite_ldlt = true;        // indefinite effective tangent: LDL^T (else reject the step)
+  bool indefinite_ldlt = false;       // indefinite effective tangent: LDL^T (else reject the step)
   bool line_search = true;            // halve a Newton correction that raised the residual
   bool log_newton = false;            // log every Newton iteration's residual
   bool log_error = false;             // log each body's share of every step's error estimate

@@ -495,13 +495,46 @@ TEST_F(Robust, StrongFrictionDoesNotCycleNewtonAtTheStaticLimit) {
   const std::string a = read(latched / "summary.json"), b = read(cycling / "summary.json");
   ASSERT_GT(count(a, "steps"), 0) << a;
   ASSERT_GT(count(b, "steps"), 0) << b;
-  EXPECT_LT(count(a, "steps"), 0.5 * count(b, "steps")) << a << b;
-  EXPECT_LT(count(a, "rejected_steps"), 0.5 * count(b, "rejected_steps")) << a << b;
+  // Measured: 986 against 1759 steps, 99 against 188 rejected, 6759 against 12,021 Newton
+  // iterations. (With `indefinite: ldlt`, the default until an indefinite effective tangent was
+  // made a rejected step, the unlatched run took 4379 steps: LDL^T carried its cycling on.)
+  EXPECT_LT(count(a, "steps"), 0.7 * count(b, "steps")) << a << b;
+  EXPECT_LT(count(a, "rejected_steps"), 0.7 * count(b, "rejected_steps")) << a << b;
+  EXPECT_LT(count(a, "newton_iterations"), 0.7 * count(b, "newton_iterations")) << a << b;
   // The latched run grew to l = 3 (exit 0) with the ring trapped disordered, the classical
   // side of Fig. 4a.
   std::smatch m;
   ASSERT_TRUE(std::regex_search(a, m, std::regex("\"turning_disorder\": ([0-9.eE+-]+)"))) << a;
   EXPECT_GT(std::stod(m[1]), 0.2) << a;
+}
+
+}  // namespace
+
+namespace {
+
+TEST_F(Robust, SlowGrowthStillBucklesOutOfPlane) {
+  // The ring in the rigid frictionless sphere grown ten times slower than the template's
+  // lambda = 1/s. Its seed deflection is damped away before the ring buckles, and the steps grow
+  // to 1e-2 s while nothing moves. With LDL^T carrying on through the indefinite effective
+  // tangent, generalized-alpha then damped the unstable mode out at every step: the ring stayed a
+  // planar circle compressed by a third (length l 1.009 at growth 1.5, U_b R_f/EI 2.09, axial
+  // energy 350 times the bending energy) and the run ended with exit 0. Rejected, the steps
+  // shrink until they follow the instability and the ring takes the saddle.
+  const std::string scene = TENDRIL_SOURCE_DIR "/scenes/paper/ring_in_rigid_sphere_contact.yaml";
+  const fs::path out = dir_ / "slow";
+  Result r = tendril("run '" + scene + "' --out '" + out.string() +
+                     "' --quiet --set resolution=64 --set mu=0 --set lambda=0.1 --set l_end=1.5");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string json = read(out / "summary.json");
+  auto value = [&](const std::string& key) {
+    std::smatch m;
+    return std::regex_search(json, m, std::regex("\"" + key + "\": ([0-9.eE+-]+)")) ? std::stod(m[1]) : -1.0;
+  };
+  // The filament has its length (l is measured along it, not the growth law's).
+  EXPECT_GT(value("l"), 1.49) << json;
+  // U_b R_f / EI on the e-cone rim, eq. 1 of the paper, at l = 1.5: 8.447 (Mueller, Ben Amar &
+  // Guven 2008; `tendril reference --l 1.5:1.5`). The 64-element ring is within 1 %.
+  EXPECT_NEAR(value("bending"), 8.447, 0.085) << json;
 }
 
 }  // namespace

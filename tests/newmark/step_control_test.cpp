@@ -126,7 +126,8 @@ TEST(NewmarkStepControl, IndefiniteEffectiveTangentIsARejectedStep) {
   // Two bars squeezed between fixed ends by growth l = 1.2: compressed, so the transverse
   // stiffness of the middle node is N/L < 0. With a large dt, K + M/(beta h^2) is indefinite
   // and Cholesky fails; the step must be retried smaller (until M/(beta h^2) wins), not crash.
-  Scene s(squeezed_pair("indefinite: reject, "));
+  // This is the default: a step that long cannot follow the instability (docs/dynamics.md).
+  Scene s(squeezed_pair(""));
   auto run = s.run(test_dir("indefinite"));
   EXPECT_GE(run->stats().rejected_steps, 1);
   bool logged = false;
@@ -135,10 +136,10 @@ TEST(NewmarkStepControl, IndefiniteEffectiveTangentIsARejectedStep) {
   EXPECT_NEAR(s.model().state().t, 20.0, 1e-12);
 }
 
-TEST(NewmarkStepControl, IndefiniteEffectiveTangentSwitchesToLDLT) {
-  // The same squeezed pair with the default `indefinite: ldlt`: no rejection, the step is
-  // solved with LDL^T (the middle node then starts to buckle sideways, as it physically must).
-  Scene s(squeezed_pair(""));
+TEST(NewmarkStepControl, IndefiniteEffectiveTangentSwitchesToLDLTWhenAsked) {
+  // The same squeezed pair with `indefinite: ldlt`: no rejection, the step is solved with LDL^T
+  // (the middle node then starts to buckle sideways, as it physically must).
+  Scene s(squeezed_pair("indefinite: ldlt, "));
   auto run = s.run(test_dir("indefinite_ldlt"));
   EXPECT_EQ(run->stats().rejected_steps, 0);
   EXPECT_EQ(s.scene->model.num_equations(), 2);
