@@ -15,6 +15,8 @@ scene: {name: ring-in-rigid-sphere-contact, description: "the paper's ring filam
 parameters:
   sigma: 20            # R / r: cavity radius over filament radius
   mu: 0                # static friction coefficient mu_s of wall and self contact (mu_d = 0.9 mu)
+  mu_wall: "${mu}"     # the wall's own mu_s (the paper: the same for every contact type); 0 keeps
+                       # the ring from being pinned in its plane (repro/README.md, disorder_friction)
   l_end: 3             # final length over initial length, l = L(t) / L(0)
   lambda: 1            # growth rate (1/s): l = exp(lambda t); slow against the ring's modes (~7e3 rad/s)
   seed: 1              # realization: seed of the random initial deflection
@@ -48,7 +50,7 @@ bodies:
     # would pin material points that slide along the wall and along the filament.
 
 interactions:
-  - {type: rigid_cavity, radius: "${R}", friction: {mu_s: "${mu}", mu_d: "${0.9 * mu}"}}
+  - {type: rigid_cavity, radius: "${R}", friction: {mu_s: "${mu_wall}", mu_d: "${0.9 * mu_wall}"}}
   - type: hertz_coulomb             # the filament's self-contact
     bodies: [filament]
     pairs: [filament-filament]
