@@ -5,7 +5,8 @@
 # stop outcomes, resumed histories, RUNPATH, plugin folder permissions).
 # test_cli_robust_runs: runs that must end clearly (singular systems, non-finite increments,
 # explicit steps at t_end, SIGKILL and periodic checkpoints).
-foreach(t test_cli test_cli_robust test_cli_robust_runs)
+# test_cli_capstan: wall friction on a curved wall against the capstan equation.
+foreach(t test_cli test_cli_robust test_cli_robust_runs test_cli_capstan)
   tendril_add_test(${t} SOURCES ${t}.cpp)
   target_compile_definitions(${t} PRIVATE
     TENDRIL_EXE="$<TARGET_FILE:tendril>"
@@ -24,6 +25,7 @@ foreach(group elements contact plugins integrators analyses)
       add_dependencies(test_cli tendril_${dir})
       add_dependencies(test_cli_robust tendril_${dir})
       add_dependencies(test_cli_robust_runs tendril_${dir})
+      add_dependencies(test_cli_capstan tendril_${dir})
     endif()
   endforeach()
 endforeach()
