@@ -482,22 +482,31 @@ TEST_F(Robust, PluginFoldersWritableByOthersAreRefused) {
 TEST_F(Robust, StrongFrictionDoesNotCycleNewtonAtTheStaticLimit) {
   const std::string scene = TENDRIL_SOURCE_DIR "/scenes/paper/ring_in_rigid_sphere_contact.yaml";
   const std::string settings = " --quiet --set resolution=64 --set l_end=3 --set mu=1";
+  const std::string unlatched = " --set interactions.0.friction.latch_slip=false --set interactions.1.friction.latch_slip=false";
   auto count = [](const std::string& json, const std::string& key) {
     std::smatch m;
     return std::regex_search(json, m, std::regex("\"" + key + "\": ([0-9]+)")) ? std::stod(m[1]) : -1.0;
   };
-  const fs::path latched = dir_ / "latched", cycling = dir_ / "cycling";
-  Result r = tendril("run '" + scene + "' --out '" + latched.string() + "'" + settings);
-  ASSERT_EQ(r.status, 0) << r.output;
-  r = tendril("run '" + scene + "' --out '" + cycling.string() + "'" + settings +
-              " --set interactions.0.friction.latch_slip=false --set interactions.1.friction.latch_slip=false");
-  ASSERT_EQ(r.status, 0) << r.output;
-  const std::string a = read(latched / "summary.json"), b = read(cycling / "summary.json");
-  ASSERT_GT(count(a, "steps"), 0) << a;
-  ASSERT_GT(count(b, "steps"), 0) << b;
-  // Measured: 986 against 1759 steps, 99 against 188 rejected, 6759 against 12,021 Newton
-  // iterations. (With `indefinite: ldlt`, the default until an indefinite effective tangent was
-  // made a rejected step, the unlatched run took 4379 steps: LDL^T carried its cycling on.)
+  auto summary = [&](const std::string& name, const std::string& extra) {
+    const fs::path out = dir_ / name;
+    const Result r = tendril("run '" + scene + "' --out '" + out.string() + "'" + settings + extra);
+    EXPECT_EQ(r.status, 0) << r.output;
+    const std::string json = read(out / "summary.json");
+    EXPECT_GT(count(json, "steps"), 0) << json;
+    return json;
+  };
+  // Where the latch was measured: with LDL^T carrying on through indefinite effective tangents
+  // (`indefinite: ldlt`, newmark's default then), 981 against 4379 steps, 97 against 620 rejected.
+  const std::string ldlt = " --set integrator.indefinite=ldlt";
+  {
+    const std::string a = summary("latched_ldlt", ldlt), b = summary("cycling_ldlt", ldlt + unlatched);
+    EXPECT_LT(count(a, "steps"), 0.5 * count(b, "steps")) << a << b;
+    EXPECT_LT(count(a, "rejected_steps"), 0.5 * count(b, "rejected_steps")) << a << b;
+  }
+  // With the default (an indefinite effective tangent is a rejected step) the unlatched run
+  // cycles less: 986 against 1759 steps, 99 against 188 rejected, 6759 against 12,021 Newton
+  // iterations.
+  const std::string a = summary("latched", ""), b = summary("cycling", unlatched);
   EXPECT_LT(count(a, "steps"), 0.7 * count(b, "steps")) << a << b;
   EXPECT_LT(count(a, "rejected_steps"), 0.7 * count(b, "rejected_steps")) << a << b;
   EXPECT_LT(count(a, "newton_iterations"), 0.7 * count(b, "newton_iterations")) << a << b;
