@@ -3,7 +3,7 @@
 # along it, P0 at node 0 and P1 at the far end. The compressed arc presses on the wall with
 # N / R_f per unit length, so Coulomb friction holds it while P0 / P1 <= exp(mu theta) and it
 # slides towards the far end beyond. A test of wall friction on a curved wall against a closed
-# form (tests/cli/test_cli_capstan.cpp runs it at ratio = 0.9 and 1.1).
+# form (tests/cli/test_cli_capstan.cpp runs it at ratio = 0.95 and 1.05).
 #   tendril run scenes/capstan_in_sphere.yaml --set ratio=1.1 --out out/capstan
 scene: {name: capstan-in-sphere, description: "a compressed arc held on a rigid curved wall by Coulomb friction"}
 

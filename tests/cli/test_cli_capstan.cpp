@@ -28,10 +28,15 @@ class Capstan : public Cli {
       if (name == "node0.uy") column = k;
     EXPECT_GE(column, 0) << line;
     std::vector<double> uy;
+    if (column < 0) return uy;  // no such column: the callers' size checks fail with it
     while (std::getline(csv, line)) {
       std::stringstream row(line);
       std::string cell;
-      for (int c = 0; c <= column && std::getline(row, cell, ','); ++c) {
+      int c = 0;
+      while (c <= column && std::getline(row, cell, ',')) ++c;
+      if (c <= column || cell.empty()) {
+        ADD_FAILURE() << "probe.csv row without node0.uy: " << line;
+        break;
       }
       uy.push_back(std::stod(cell));
     }
