@@ -277,6 +277,30 @@ double NewmarkStep::roundoff_floor() const {
   return 1e3 * std::numeric_limits<double>::epsilon() * std::sqrt(x2);
 }
 
+// Each equation's force is computed from coordinates rounded to ulp(|x|) of their node, so it
+// rounds by about its stiffness times that: K_ee eps |x| (a rotation's chart rounds at eps rad).
+// The filament's axial stiffness dominates: 2 EA / L eps |x| is 2e-10 N a node for 4000
+// elements on the paper's sigma = 30 ring, a norm of ~1e-8 N, where 100 x the tolerance of a
+// 1e-5 N force scale is 1e-11 N (docs/dynamics.md).
+double NewmarkStep::residual_floor() const {
+  const SparseMatrix& K = sys_.tangent();
+  const Model& m = sys_.model();
+  if (K.n != m.num_equations() || K.value.size() != K.row.size()) return 0.0;
+  const double* x = m.state().x.data();
+  double f2 = 0;
+  for (int e = 0; e < K.n; ++e) {
+    const int at = K.find(e, e);
+    if (at < 0) continue;
+    const int d = m.equation_dof(e);
+    const int node = m.dof_node(d);
+    const double* p = x + 3 * node;
+    const double size = d - m.node_first_dof(node) < 3 ? std::max({std::abs(p[0]), std::abs(p[1]), std::abs(p[2])}) : 1.0;
+    const double f = std::abs(K.value[at]) * std::numeric_limits<double>::epsilon() * size;
+    f2 += f * f;
+  }
+  return std::sqrt(f2);
+}
+
 // newton: krylov keeps the factorization as a preconditioner: every iteration assembles the
 // effective tangent and solves it by GMRES preconditioned with the kept factorization (made at
 // an earlier iterate, step size or contact set). Only when GMRES does not reach
@@ -353,6 +377,7 @@ StepResult NewmarkStep::solve(const State& s0, double h) {
   int halvings = 0;  // of the last correction, by the line search
   double r_best = INFINITY;
   int stalled = 0;  // iterations in a row, within floor_band x tolerance, that did not halve the residual
+  double floor_estimate = 0.0;  // residual_floor(), once per step
   using Tangent = NewmarkSettings::Tangent;
   const bool reuse = s_.tangent == Tangent::Reuse, krylov = s_.tangent == Tangent::Krylov;
   for (int k = 0;; ++k) {
@@ -383,17 +408,20 @@ StepResult NewmarkStep::solve(const State& s0, double h) {
     // positions, the residual (~ ulp(x) / (beta h^2) M) cannot fall further.
     const bool increment_ok =
         k > 0 && (last_correction <= s_.increment_tolerance * norm(total) || last_correction <= roundoff_floor());
-    // The residual's round-off floor: positions are rounded to ulp(x), and the filament's axial
-    // force EA/L ulp(x) alone is ~1e-12 N at the paper's size, at 1e-8 of a 1e-4 N force scale.
-    // There the residual wanders instead of falling; within floor_band times the tolerance, two
-    // iterations in a row that do not halve it are as converged as the arithmetic allows.
+    // The residual's round-off floor: positions are rounded to ulp(x), and stiff members' forces
+    // round with them (residual_floor). There the residual wanders instead of falling; within
+    // floor_band times the tolerance, or below the floor that the tangent's diagonal gives (it
+    // lies above the band in a long stiff filament), two iterations in a row that do not halve
+    // it are as converged as the arithmetic allows.
     constexpr double floor_band = 100.0;
-    if (k > 0 && res.residual_norm <= floor_band * s_.tolerance * scale)
+    if (k == 1) floor_estimate = residual_floor();  // from the tangent the first correction was solved with
+    if (k > 0 && res.residual_norm <= std::max(floor_band * s_.tolerance * scale, floor_estimate))
       stalled = res.residual_norm > 0.5 * r_best ? stalled + 1 : 0;
     r_best = std::min(r_best, res.residual_norm);
     const bool floor_ok = stalled >= 2;
     if (floor_ok && s_.log_newton)
-      run_.log("newmark: t = " + format_number(s0.t + h) + " converged at the residual's round-off floor");
+      run_.log("newmark: t = " + format_number(s0.t + h) + " converged at the residual's round-off floor (estimated " +
+               format_number(floor_estimate) + ")");
     if (residual_ok || increment_ok || floor_ok) break;
     if (k == s_.max_iterations) {
       // Where the residual is largest: the place to look (a contact switching, a stiff element).

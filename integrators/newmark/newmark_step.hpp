@@ -93,6 +93,8 @@ class NewmarkStep {
   // S += the exact linearization of the rotational inertia and mass-damping moments (full S).
   void add_exact_rotational_inertia(SparseMatrix& S, double cm) const;
   double roundoff_floor() const;  // size of a correction that only moves positions by round-off
+  // The residual's round-off floor from the last assembled tangent: sqrt(sum (K_ee eps |x_e|)^2).
+  double residual_floor() const;
   std::vector<double> free_values(const std::vector<double>& per_dof) const;
 
   Run& run_;

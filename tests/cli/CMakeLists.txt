@@ -6,7 +6,8 @@
 # test_cli_robust_runs: runs that must end clearly (singular systems, non-finite increments,
 # explicit steps at t_end, SIGKILL and periodic checkpoints).
 # test_cli_capstan: wall friction on a curved wall against the capstan equation.
-foreach(t test_cli test_cli_robust test_cli_robust_runs test_cli_capstan)
+# test_cli_newton_floor: Newton stops at the residual's round-off floor of a long stiff filament.
+foreach(t test_cli test_cli_robust test_cli_robust_runs test_cli_capstan test_cli_newton_floor)
   tendril_add_test(${t} SOURCES ${t}.cpp)
   target_compile_definitions(${t} PRIVATE
     TENDRIL_EXE="$<TARGET_FILE:tendril>"
@@ -26,6 +27,7 @@ foreach(group elements contact plugins integrators analyses)
       add_dependencies(test_cli_robust tendril_${dir})
       add_dependencies(test_cli_robust_runs tendril_${dir})
       add_dependencies(test_cli_capstan tendril_${dir})
+      add_dependencies(test_cli_newton_floor tendril_${dir})
     endif()
   endforeach()
 endforeach()
