@@ -2,6 +2,8 @@
 // The assembly's scatter map (system.cpp) and the builder of the pattern and maps of models
 // without ties (untied_pattern.cpp).
 #include <cstdint>
+#include <memory>
+#include <mutex>
 #include <vector>
 
 #include "tendril/contribution.hpp"
@@ -9,6 +11,22 @@
 #include "tendril/sparse_matrix.hpp"
 
 namespace tendril {
+
+// What a group's map entries are computed from, kept by build_untied_pattern for the groups it
+// maps lazily: each DOF's rank among its node's free DOFs, and per node the nodes coupled with
+// it (sorted) with the row at which each one's rows start in the node's columns.
+struct PatternIndex {
+  const Model* model = nullptr;
+  const SparseMatrix* K = nullptr;  // its col_ptr (the pattern the index belongs to)
+  bool full = false;
+  std::vector<int> rank, adj_ptr, adj, adj_row;
+};
+
+// Scratch of the group mapper (kept so a rebuild or a lazy map does not allocate per group).
+struct GroupScratch {
+  std::vector<std::pair<int, int>> rows;
+  std::vector<int> local_node, offset, row_node, row_rank;
+};
 
 // Scatter map of one contribution for one coupling topology.
 struct ContributionMap {
@@ -26,8 +44,20 @@ struct ContributionMap {
   struct Run {
     int pos, local, len;
   };
-  std::vector<long> group_run_offset;  // per group, start in `runs`
+  std::vector<long> group_run_offset;  // per group, start in `runs` (eager maps)
   std::vector<Run> runs;
+  // A lazy map (a contact model's: of its ~2e5 candidate groups at the paper's size a few
+  // percent touch and add a block) maps a group at its first add, under `lock` (a contribution
+  // may add from several threads). lazy_run holds per group [begin, end) in `runs`, -1 until
+  // mapped; the pattern itself holds every group's couplings all the same.
+  bool lazy = false;
+  std::vector<long> lazy_run;
+  const CouplingList* couplings = nullptr;
+  std::shared_ptr<const PatternIndex> index;
+  std::shared_ptr<std::mutex> lock;
+  GroupScratch scratch;
+  // The runs of a lazy map's group, mapped now if they were not (call under `lock`).
+  std::pair<long, long> lazy_group(int group);
   // Groups that touch a tie's slave (empty without ties): their local entry k = i m + j goes
   // to several slots with weights (T^T K T). They are summed into a buffer of the slots
   // `tied_slot` under a lock and added to the matrix after the contribution's evaluate: a
@@ -59,6 +89,10 @@ struct ContributionMap {
     for (auto* v : {&group_dof_offset, &dof, &group_tied, &tied_k, &tied_c, &tied_slot}) v->clear();
     group_run_offset.clear();
     runs.clear();
+    lazy = false;
+    lazy_run.clear();
+    couplings = nullptr;
+    index.reset();
     tied_begin.clear();
     tied_w.clear();
   }
@@ -67,8 +101,15 @@ struct ContributionMap {
 // K's pattern (every equation's diagonal, every pair of free DOFs some group couples; upper
 // triangle unless `full`) and every contribution's map, for a model without ties. The same
 // pattern and the same maps, entry for entry and in the same order, as the general builder in
-// System::rebuild_pattern; K.pattern_id is left to the caller.
+// System::rebuild_pattern (a lazy map's groups each in their own order once mapped);
+// K.pattern_id is left to the caller.
+// lazy[c]: contribution c's groups are mapped at their first add (ContributionMap::lazy).
 void build_untied_pattern(const Model& model, const std::vector<Contribution*>& contribs, bool full, SparseMatrix& K,
-                          std::vector<ContributionMap>& maps);
+                          std::vector<ContributionMap>& maps, const std::vector<bool>& lazy);
+
+// Appends the runs of one group (its nodes, its local DOF list) to map.runs: the entries, in the
+// general builder's order, of the pattern `ix` indexes.
+void map_group(const PatternIndex& ix, const int* nodes, int s, const int* dof, int m, ContributionMap& map,
+               GroupScratch& scratch);
 
 }  // namespace tendril

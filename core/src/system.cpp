@@ -29,7 +29,7 @@ namespace {
 
 class ScatterSink final : public LocalSink {
  public:
-  ScatterSink(const ContributionMap& map, double* g_all, double* K, double* energy, EvalRequest req)
+  ScatterSink(ContributionMap& map, double* g_all, double* K, double* energy, EvalRequest req)
       : map_(map), g_(g_all), K_(K), energy_(energy) {
     request_ = req;
     if (K_ && !map_.tied_slot.empty()) tied_value_.assign(map_.tied_slot.size(), 0.0);
@@ -44,13 +44,12 @@ class ScatterSink final : public LocalSink {
     }
     if (K && K_) {
       const int tied = map_.group_tied.empty() ? -1 : map_.group_tied[group];
-      if (tied < 0) {
-        for (long r = map_.group_run_offset[group]; r < map_.group_run_offset[group + 1]; ++r) {
-          const ContributionMap::Run& run = map_.runs[r];
-          double* to = K_ + run.pos;
-          const double* from = K + run.local;
-          for (int k = 0; k < run.len; ++k) to[k] += from[std::size_t(k) * m];
-        }
+      if (map_.lazy) {
+        std::lock_guard<std::mutex> lock(*map_.lock);  // the runs may grow in another thread's add
+        const auto [begin, end] = map_.lazy_group(group);
+        add_runs(begin, end, K, m);
+      } else if (tied < 0) {
+        add_runs(map_.group_run_offset[group], map_.group_run_offset[group + 1], K, m);
       } else {
         std::lock_guard<std::mutex> lock(tied_mutex_);
         for (long e = map_.tied_begin[tied]; e < map_.tied_begin[tied + 1]; ++e)
@@ -62,13 +61,21 @@ class ScatterSink final : public LocalSink {
     std::lock_guard<std::mutex> lock(mutex_);
     energy_[part] += value;
   }
+  void add_runs(long begin, long end, const double* K, int m) {
+    for (long r = begin; r < end; ++r) {
+      const ContributionMap::Run& run = map_.runs[r];
+      double* to = K_ + run.pos;
+      const double* from = K + run.local;
+      for (int k = 0; k < run.len; ++k) to[k] += from[std::size_t(k) * m];
+    }
+  }
   // After the contribution's evaluate (or mass) returned: the tied groups' matrix entries.
   void flush() {
     for (std::size_t c = 0; c < tied_value_.size(); ++c) K_[map_.tied_slot[c]] += tied_value_[c];
   }
 
  private:
-  const ContributionMap& map_;
+  ContributionMap& map_;
   double* g_;
   double* K_;
   double* energy_;
@@ -117,7 +124,12 @@ void System::equation_terms(int dof, std::vector<std::pair<int, double>>& out) c
 void System::rebuild_pattern() {
   const auto contribs = model_.contributions();
   if (model_.resolved_ties().empty()) {
-    build_untied_pattern(model_, contribs, full_pattern(), K_, assembly_->maps);
+    // An interaction's groups (a contact model's candidates) are mapped when they first add a
+    // block: most candidates never touch. The bodies' groups all add, and their elements may
+    // add from several threads, so they are mapped here.
+    std::vector<bool> lazy(contribs.size(), false);
+    for (std::size_t c = model_.bodies().size(); c < contribs.size(); ++c) lazy[c] = true;
+    build_untied_pattern(model_, contribs, full_pattern(), K_, assembly_->maps, lazy);
     K_.pattern_id = ++pattern_rebuilds_;
   } else {
     // The general builder: ties map a slave's entries to its masters' equations.

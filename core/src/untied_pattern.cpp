@@ -12,11 +12,72 @@
 
 namespace tendril {
 
+void map_group(const PatternIndex& ix, const int* nodes, int s, const int* dof, int m, ContributionMap& map,
+               GroupScratch& scratch) {
+  const Model& model = *ix.model;
+  const SparseMatrix& K = *ix.K;
+  const bool full = ix.full;
+  auto& [rows, local_node, offset, row_node, row_rank] = scratch;
+  local_node.clear();
+  for (int a = 0; a < s; ++a) local_node.insert(local_node.end(), model.node_dofs(nodes[a]), a);
+  offset.assign(std::size_t(s) * s, 0);
+  for (int bj = 0; bj < s; ++bj) {
+    const auto first = ix.adj.begin() + ix.adj_ptr[nodes[bj]], last = ix.adj.begin() + ix.adj_ptr[nodes[bj] + 1];
+    auto from = first;  // while the group's nodes ascend (contact stencils), search on from the last one
+    int previous = -1;
+    for (int ai = 0; ai < s; ++ai) {
+      const int a = nodes[ai];
+      if (!full && a > nodes[bj]) continue;
+      if (a < previous) from = first;
+      from = std::lower_bound(from, last, a);
+      previous = a;
+      offset[bj * s + ai] = ix.adj_row[from - ix.adj.begin()];
+    }
+  }
+  rows.clear();
+  for (int i = 0; i < m; ++i)
+    if (const int I = model.equation(dof[i]); I >= 0) rows.push_back({I, i});
+  // A contact stencil lists its nodes sorted, so its rows come sorted: no sort for those.
+  if (!std::is_sorted(rows.begin(), rows.end())) std::sort(rows.begin(), rows.end());
+  const int nr = int(rows.size());
+  row_node.resize(nr);
+  row_rank.resize(nr);
+  for (int r = 0; r < nr; ++r) row_node[r] = local_node[rows[r].second], row_rank[r] = ix.rank[dof[rows[r].second]];
+  bool open = false;  // the group has a run
+  for (int j = 0; j < m; ++j) {
+    const int J = model.equation(dof[j]);
+    if (J < 0) continue;
+    const int start = K.col_ptr[J];
+    const int* o = offset.data() + std::size_t(local_node[j]) * s;
+    for (int r = 0; r < nr; ++r) {
+      if (!full && rows[r].first > J) break;
+      map.add_entry(rows[r].second * m + j, start + o[row_node[r]] + row_rank[r], m, open);
+    }
+  }
+}
+
+std::pair<long, long> ContributionMap::lazy_group(int group) {
+  if (lazy_run[2 * group] < 0) {
+    const int d0 = group_dof_offset[group];
+    lazy_run[2 * group] = long(runs.size());
+    map_group(*index, couplings->group(group), couplings->group_size(group), dof.data() + d0,
+              group_dof_offset[group + 1] - d0, *this, scratch);
+    lazy_run[2 * group + 1] = long(runs.size());
+  }
+  return {lazy_run[2 * group], lazy_run[2 * group + 1]};
+}
+
 void build_untied_pattern(const Model& model, const std::vector<Contribution*>& contribs, bool full, SparseMatrix& K,
-                          std::vector<ContributionMap>& maps) {
+                          std::vector<ContributionMap>& maps, const std::vector<bool>& lazy) {
   const int n = model.num_equations(), num_nodes = model.num_nodes();
+  auto ix = std::make_shared<PatternIndex>();
+  ix->model = &model;
+  ix->K = &K;
+  ix->full = full;
   // Free DOFs per node, and each DOF's rank among its node's free ones.
-  std::vector<int> nfree(num_nodes, 0), rank(model.num_dofs(), -1);
+  std::vector<int> nfree(num_nodes, 0);
+  std::vector<int>& rank = ix->rank;
+  rank.assign(model.num_dofs(), -1);
   for (int a = 0; a < num_nodes; ++a) {
     const int f = model.node_first_dof(a);
     for (int k = 0; k < model.node_dofs(a); ++k)
@@ -56,7 +117,8 @@ void build_untied_pattern(const Model& model, const std::vector<Contribution*>& 
       for (int a = 0; a < group_size[g]; ++a) incidence[next[group_nodes[g][a]]++] = g;
   }
   // Nodes coupled with each node (sorted), and where each one's rows start in its columns.
-  std::vector<int> adj_ptr(num_nodes + 1, 0), adj, adj_row;
+  std::vector<int>&adj_ptr = ix->adj_ptr, &adj = ix->adj, &adj_row = ix->adj_row;
+  adj_ptr.assign(num_nodes + 1, 0);
   std::vector<int> stamp(num_nodes, -1), before(num_nodes, 0), total(num_nodes, 0);
   for (int b = 0; b < num_nodes; ++b) {
     for (int e = incidence_ptr[b]; e < incidence_ptr[b + 1]; ++e) {
@@ -109,57 +171,26 @@ void build_untied_pattern(const Model& model, const std::vector<Contribution*>& 
   }
   K.value.assign(K.row.size(), 0.0);
   // Maps, in the general builder's order: per group, its columns in local order, each with the
-  // group's rows by equation. Position = column start + the row node's offset in the column
-  // node's columns + the row's rank in its node.
-  std::vector<std::pair<int, int>> rows;  // (equation, local index) of a group, by equation
-  std::vector<int> local_node, offset;    // group node of each local DOF; offsets of node pairs
-  std::vector<int> row_node, row_rank;    // per row of the group: its group node, its rank there
+  // group's rows by equation (map_group). A lazy map only notes where its groups' lists are.
+  GroupScratch scratch;
   int gid = 0;
-  for (auto& map : maps) {
+  for (std::size_t c = 0; c < maps.size(); ++c) {
+    auto& map = maps[c];
     const int groups = int(map.group_dof_offset.size()) - 1;
+    if (c < lazy.size() && lazy[c]) {
+      map.lazy = true;
+      map.lazy_run.assign(2 * std::size_t(groups), -1);
+      map.couplings = &contribs[c]->couplings();
+      map.index = ix;
+      if (!map.lock) map.lock = std::make_shared<std::mutex>();
+      gid += groups;
+      continue;
+    }
     map.group_run_offset.assign(1, 0);
     for (int g = 0; g < groups; ++g, ++gid) {
-      const int* nodes = group_nodes[gid];
-      const int s = group_size[gid];
       const int d0 = map.group_dof_offset[g];
-      const int m = map.group_dof_offset[g + 1] - d0;
-      const int* dof = map.dof.data() + d0;
-      local_node.clear();
-      for (int a = 0; a < s; ++a) local_node.insert(local_node.end(), model.node_dofs(nodes[a]), a);
-      offset.assign(std::size_t(s) * s, 0);
-      for (int bj = 0; bj < s; ++bj) {
-        const auto first = adj.begin() + adj_ptr[nodes[bj]], last = adj.begin() + adj_ptr[nodes[bj] + 1];
-        auto from = first;  // while the group's nodes ascend (contact stencils), search on from the last one
-        int previous = -1;
-        for (int ai = 0; ai < s; ++ai) {
-          const int a = nodes[ai];
-          if (!full && a > nodes[bj]) continue;
-          if (a < previous) from = first;
-          from = std::lower_bound(from, last, a);
-          previous = a;
-          offset[bj * s + ai] = adj_row[from - adj.begin()];
-        }
-      }
-      rows.clear();
-      for (int i = 0; i < m; ++i)
-        if (const int I = model.equation(dof[i]); I >= 0) rows.push_back({I, i});
-      // A contact stencil lists its nodes sorted, so its rows come sorted: no sort for those.
-      if (!std::is_sorted(rows.begin(), rows.end())) std::sort(rows.begin(), rows.end());
-      const int nr = int(rows.size());
-      row_node.resize(nr);
-      row_rank.resize(nr);
-      for (int r = 0; r < nr; ++r) row_node[r] = local_node[rows[r].second], row_rank[r] = rank[dof[rows[r].second]];
-      bool open = false;  // the group has a run
-      for (int j = 0; j < m; ++j) {
-        const int J = model.equation(dof[j]);
-        if (J < 0) continue;
-        const int start = K.col_ptr[J];
-        const int* o = offset.data() + std::size_t(local_node[j]) * s;
-        for (int r = 0; r < nr; ++r) {
-          if (!full && rows[r].first > J) break;
-          map.add_entry(rows[r].second * m + j, start + o[row_node[r]] + row_rank[r], m, open);
-        }
-      }
+      map_group(*ix, group_nodes[gid], group_size[gid], map.dof.data() + d0, map.group_dof_offset[g + 1] - d0, map,
+                scratch);
       map.group_run_offset.push_back(long(map.runs.size()));
     }
   }

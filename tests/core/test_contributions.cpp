@@ -63,7 +63,7 @@ void PairSprings::evaluate(const StateView& state, LocalSink& sink) {
   for (int g = 0; g < pairs_.size(); ++g) {
     double e;
     const int a = pairs_.group(g)[0], b = pairs_.group(g)[1];
-    if (state.dofs(a) != state.dofs(b)) continue;  // the tests pair nodes of one kind
+    if (state.dofs(a) != state.dofs(b) || !active_[g]) continue;  // the tests pair nodes of one kind
     add_spring(state, a, b, k_, {0, 0, 0}, state.dofs(a), sink, g, e);
   }
 }

@@ -55,8 +55,11 @@ class PairSprings final : public ContactModel {
   explicit PairSprings(double k) : k_(k) {}
   void add_pair(int a, int b) {
     pairs_.add({a, b});
+    active_.push_back(true);
     ++version_;
   }
+  // An inactive pair adds nothing (a contact candidate that does not touch); the couplings stay.
+  void set_active(int pair, bool on) { active_[pair] = on; }
   const CouplingList& couplings() const override { return pairs_; }
   std::uint64_t topology_version() const override { return version_; }
   std::vector<std::string> energy_parts() const override { return {"pair"}; }
@@ -65,6 +68,7 @@ class PairSprings final : public ContactModel {
  private:
   double k_;
   CouplingList pairs_;
+  std::vector<bool> active_;
   std::uint64_t version_ = 0;
 };
 

@@ -402,3 +402,68 @@ TEST(System, GroupListingANodeTwiceAssemblesTheFullLocalTangent) {
   EXPECT_EQ(sys.internal_force()[3], 3.0 * 0.5);
   for (int i = 3; i < 6; ++i) EXPECT_EQ(entry(sys.tangent(), i, i), 3.0) << i;  // the chain's k only
 }
+
+TEST(System, InteractionGroupsAreMappedWhenTheyFirstAddAndMatchGroupsThatAddedFromTheStart) {
+  // An interaction's groups (contact candidates) get their scatter map at their first add,
+  // since most candidates never touch. A group that starts adding at a later evaluation, with
+  // no change of couplings, must land in the same slots as in a system where it added from the
+  // first evaluation on; a group that stops adding leaves its slots at zero.
+  const std::vector<std::pair<int, int>> pairs = {{0, 3}, {1, 4}, {2, 5}, {1, 5}, {4, 2}};
+  auto build = [&](Model& m, PairSprings*& contact) {
+    add_chain(m, "a", 6, 3.0, 3);
+    for (int d = 0; d < 3; ++d) m.add_constraint({d, nullptr});
+    auto springs = std::make_unique<PairSprings>(5.0);
+    for (const auto& [a, b] : pairs) springs->add_pair(a, b);
+    contact = springs.get();
+    m.add_interaction({"contact", "pairs", {0}, std::move(springs)});
+    m.finalize();
+    for (std::size_t i = 0; i < m.state().x.size(); ++i) m.state().x[i] += 0.01 * double(i % 7) - 0.02;
+  };
+  Model late_model, early_model;
+  PairSprings *late = nullptr, *early = nullptr;
+  build(late_model, late);
+  build(early_model, early);
+  Timers timers;
+  System late_sys(late_model, timers), early_sys(early_model, timers);
+
+  for (std::size_t p = 0; p < pairs.size(); ++p) late->set_active(int(p), false);
+  late_sys.evaluate(true);  // no pair adds: the chain's springs alone, the pairs' slots zero
+  const SparseMatrix& K = late_sys.tangent();
+  // Node 0 is held, so node 1's DOFs are equations 0-2 and node 4's 9-11.
+  EXPECT_EQ(entry(K, 0, 9), 0.0);  // (ux1, ux4): coupled only by the pair 1-4
+  EXPECT_EQ(entry(K, 0, 0), 6.0);  // node 1 between two chain springs
+
+  late->set_active(1, true);  // pair 1-4 touches
+  late_sys.evaluate(true);
+  EXPECT_EQ(entry(K, 0, 9), -5.0);
+  EXPECT_EQ(entry(K, 0, 0), 6.0 + 5.0);
+  for (std::size_t p = 0; p < pairs.size(); ++p) late->set_active(int(p), true);
+  late_sys.evaluate(true);
+  early_sys.evaluate(true);
+  EXPECT_EQ(late_sys.pattern_rebuilds(), 1);
+  // The springs are linear, k [[I, -I], [-I, I]] per spring (chain k = 3, pairs k = 5), so
+  // the whole tangent is known: every slot against it (node n's DOF d is equation 3 (n - 1) + d).
+  std::vector<double> dense(15 * 15, 0.0);
+  auto spring = [&](int a, int b, double k) {
+    for (int d = 0; d < 3; ++d) {
+      const int ia = a > 0 ? 3 * (a - 1) + d : -1, ib = 3 * (b - 1) + d;
+      if (ia >= 0) dense[ia * 15 + ia] += k, dense[ia * 15 + ib] -= k, dense[ib * 15 + ia] -= k;
+      dense[ib * 15 + ib] += k;
+    }
+  };
+  for (int n = 0; n + 1 < 6; ++n) spring(n, n + 1, 3.0);
+  for (const auto& [a, b] : pairs) spring(std::min(a, b), std::max(a, b), 5.0);
+  for (int j = 0; j < K.n; ++j)
+    for (int p = K.col_ptr[j]; p < K.col_ptr[j + 1]; ++p)
+      EXPECT_EQ(K.value[p], dense[K.row[p] * 15 + j]) << "(" << K.row[p] << ", " << j << ")";
+  const SparseMatrix& E = early_sys.tangent();
+  ASSERT_EQ(K.row, E.row);
+  ASSERT_EQ(K.col_ptr, E.col_ptr);
+  for (int k = 0; k < K.nnz(); ++k) EXPECT_EQ(K.value[k], E.value[k]) << "slot " << k;
+  for (int e = 0; e < late_model.num_equations(); ++e)
+    EXPECT_EQ(late_sys.internal_force()[e], early_sys.internal_force()[e]) << e;
+
+  late->set_active(1, false);
+  late_sys.evaluate(true);
+  EXPECT_EQ(entry(K, 0, 9), 0.0);
+}
