@@ -466,7 +466,9 @@ void HertzCoulomb::evaluate(const StateView& s, LocalSink& sink) {
   for (int g = 0; g < int(candidates_.size()); ++g) {
     Candidate& c = candidates_[g];
     Vec3 xv[max_pair_vertices], vv[max_pair_vertices];
-    for (int k = 0; k < c.nv; ++k) xv[k] = x[c.vertices[k]], vv[k] = vel.empty() ? Vec3::Zero() : vel[c.vertices[k]];
+    for (int k = 0; k < c.nv; ++k) xv[k] = x[c.vertices[k]];
+    if (pair_idle(c.type, c.law, c.lag, xv)) continue;  // adds nothing
+    for (int k = 0; k < c.nv; ++k) vv[k] = vel.empty() ? Vec3::Zero() : vel[c.vertices[k]];
     Sections sec;
     const PairResult r =
         evaluate_pair(c.type, c.law, c.lag, c.history, xv, vel.empty() ? nullptr : vv, tangent_, sections_at(c, s, sec));
@@ -493,7 +495,13 @@ std::vector<PairResult> HertzCoulomb::results_at(const StateView& s) const {
   out.reserve(candidates_.size());
   for (const Candidate& c : candidates_) {
     Vec3 xv[max_pair_vertices], vv[max_pair_vertices];
-    for (int k = 0; k < c.nv; ++k) xv[k] = x[c.vertices[k]], vv[k] = vel.empty() ? Vec3::Zero() : vel[c.vertices[k]];
+    for (int k = 0; k < c.nv; ++k) xv[k] = x[c.vertices[k]];
+    if (pair_idle(c.type, c.law, c.lag, xv)) {  // inactive, no friction: what every user skips
+      out.emplace_back();
+      out.back().delta = c.law.offset - distance_lower_bound(c.type, xv);
+      continue;
+    }
+    for (int k = 0; k < c.nv; ++k) vv[k] = vel.empty() ? Vec3::Zero() : vel[c.vertices[k]];
     Sections sec;
     out.push_back(evaluate_pair(c.type, c.law, c.lag, c.history, xv, vel.empty() ? nullptr : vv, tangent_, sections_at(c, s, sec)));
   }

@@ -472,7 +472,7 @@ PairResult evaluate_pair(PairType type, const PairLaw& law, const PairLag& lag, 
   else if (type == PairType::capsule_capsule) evaluate_capsule_pair(law, lag, x, v, r);
   else evaluate_sheet_pair(law, x, v, r);
 
-  if (lag.touching && law.mu.mu_s > 0 && lag.friction.normal_force > 0) {
+  if (friction_applies(law, lag)) {
     r.friction_evaluated = true;
     const Vec3 y = relative_position(lag, x, n);
     const Vec3 xs = slip_position(lag, x, n, sections);

@@ -125,6 +125,16 @@ PairResult evaluate_pair(PairType type, const PairLaw& law, const PairLag& lag, 
 // A cheap lower bound: false when the boxes of the two primitives' vertices are farther apart
 // than the contact offset, so the pair cannot touch and the exact distance is not needed.
 bool may_touch(PairType type, const Vec3* x, double offset);
+// Whether friction acts on the pair in this step: it touched at the step's beginning (its lag).
+inline bool friction_applies(const PairLaw& law, const PairLag& lag) {
+  return lag.touching && law.mu.mu_s > 0 && lag.friction.normal_force > 0;
+}
+// Whether evaluate_pair would find nothing to do (no friction, no sample within reach): it then
+// returns an inactive result that adds nothing, so a caller may skip it and its allocations
+// (most of a contact search's candidates, at every evaluation).
+inline bool pair_idle(PairType type, const PairLaw& law, const PairLag& lag, const Vec3* x) {
+  return !friction_applies(law, lag) && !may_touch(type, x, law.offset);
+}
 double distance_lower_bound(PairType type, const Vec3* x);
 // Cheaper than the exact distance, for the far candidates: true only when the two primitives
 // are certainly farther apart than reach, their vertices' projections on the line through

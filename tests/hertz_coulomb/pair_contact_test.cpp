@@ -248,3 +248,38 @@ TEST(PairContact, CrossedCapsulesReboundWithTheRequestedRestitution) {
     EXPECT_NEAR(rebound / v0, e, 5e-3) << e;
   }
 }
+
+TEST(PairContact, AnIdlePairIsOneEvaluatePairLeavesInactiveWithNothingToAdd) {
+  // The model skips pairs that pair_idle names (no friction in the step, no sample within
+  // reach): evaluate_pair must return exactly nothing for them. Each sample's second body is
+  // moved off along the normal in steps through the reach; with friction from a touching lag
+  // the pair is never idle (the stick spring acts until the step ends).
+  const auto mu = hc::FrictionCoefficients::from_static(0.6);
+  for (const Sample& s : samples()) {
+    const auto law = hc::make_pair_law(s.type, steel, rubber, s.size_a, s.size_b, hc::no_damping(), 1.0, mu);
+    const hc::PairLag touching = hc::begin_pair_step(s.type, law, s.x.data(), nullptr);
+    ASSERT_TRUE(touching.touching) << int(s.type);
+    const int na = s.type == PairType::sheet_sheet ? 3 : 2;
+    const double away = s.type == PairType::capsule_sheet ? -1.0 : 1.0;  // the capsule rises from its sheet
+    int idle = 0, active = 0;
+    for (int step = 0; step <= 40; ++step) {
+      std::vector<Vec3> x = s.x;
+      for (std::size_t k = na; k < x.size(); ++k) x[k].z() += away * 0.01 * step;  // body b off, then clear
+      const hc::PairLag lag = hc::begin_pair_step(s.type, law, x.data(), nullptr);
+      EXPECT_FALSE(hc::pair_idle(s.type, law, touching, x.data())) << "friction from a touching start";
+      const auto r = hc::evaluate_pair(s.type, law, lag, {}, x.data(), s.v.data());
+      if (!hc::pair_idle(s.type, law, lag, x.data())) {
+        active += r.active;
+        continue;
+      }
+      ++idle;
+      EXPECT_FALSE(r.active) << int(s.type) << " step " << step;
+      EXPECT_FALSE(r.friction_evaluated) << int(s.type) << " step " << step;
+      EXPECT_EQ(r.force.norm(), 0.0) << int(s.type) << " step " << step;
+      EXPECT_EQ(r.stiffness.norm(), 0.0) << int(s.type) << " step " << step;
+      EXPECT_EQ(r.energy, 0.0) << int(s.type) << " step " << step;
+    }
+    EXPECT_GT(active, 0) << int(s.type) << ": the sweep starts in contact";
+    EXPECT_GT(idle, 0) << int(s.type) << ": and ends clear of it";
+  }
+}
