@@ -319,6 +319,9 @@ bool NewmarkStep::krylov_solve(const std::vector<double>& r, std::vector<double>
       [&](const double* x, double* y) { sys_.apply_inverse(x, y); }, r, d, s_.krylov_tolerance,
       s_.krylov_max_iterations);
   krylov_iterations_ += g.iterations;
+  if (s_.log_newton)
+    run_.log("newmark: GMRES " + std::to_string(g.iterations) + " iterations, relative residual " +
+             format_number(g.relative_residual) + (g.converged ? "" : " (not converged: factorizing)"));
   return g.converged;
 }
 
@@ -413,12 +416,16 @@ StepResult NewmarkStep::solve(const State& s0, double h) {
     // floor_band times the tolerance, or below the floor that the tangent's diagonal gives (it
     // lies above the band in a long stiff filament), two iterations in a row that do not halve
     // it are as converged as the arithmetic allows.
-    constexpr double floor_band = 100.0;
+    // A residual below what rounding the exact solution's positions would itself leave (the
+    // estimate bounds each rounding by eps |x|; round-to-nearest errors have an RMS of ulp/sqrt(12),
+    // 0.14-0.29 eps |x|, and the iterations do reach about a sixth of the estimate) is at the
+    // floor already: a further correction only reshuffles round-off.
+    constexpr double floor_band = 100.0, rounding_share = 0.25;
     if (k == 1) floor_estimate = residual_floor();  // from the tangent the first correction was solved with
     if (k > 0 && res.residual_norm <= std::max(floor_band * s_.tolerance * scale, floor_estimate))
       stalled = res.residual_norm > 0.5 * r_best ? stalled + 1 : 0;
     r_best = std::min(r_best, res.residual_norm);
-    const bool floor_ok = stalled >= 2;
+    const bool floor_ok = stalled >= 2 || (k > 0 && res.residual_norm <= rounding_share * floor_estimate);
     if (floor_ok && s_.log_newton)
       run_.log("newmark: t = " + format_number(s0.t + h) + " converged at the residual's round-off floor (estimated " +
                format_number(floor_estimate) + ")");

@@ -9,6 +9,7 @@
 // two, the same run happened to converge within the old band.
 #include <regex>
 #include <sstream>
+#include <vector>
 
 #include "cli_fixture.hpp"
 
@@ -28,22 +29,32 @@ TEST_F(NewtonFloor, ALongStiffFilamentConvergesAtItsFloorInsteadOfRejectingSteps
   // and below the estimate.
   const std::regex iteration(R"(iteration \d+ residual ([0-9.e+-]+) scale ([0-9.e+-]+))");
   const std::regex floor(R"(round-off floor \(estimated ([0-9.e+-]+)\))");
+  // And it stops at the first iterate whose residual is within what rounding the positions
+  // leaves (a quarter of the estimate): the iterations after it only reshuffle round-off (the
+  // rule that waited for two stalled iterations ran two more in nearly every step).
+  const std::regex step_iteration(R"(t = ([0-9.e+-]+) iteration (\d+) residual)");
   std::istringstream lines(r.output);
   double residual = -1, scale = -1;
-  int at_floor = 0, beyond_band = 0;
+  std::vector<double> step_residuals;  // iterations 1, 2, ... of the current step
+  int at_floor = 0, beyond_band = 0, ran_on = 0;
   for (std::string line; std::getline(lines, line);) {
     std::smatch m;
     if (std::regex_search(line, m, iteration)) {
       residual = std::stod(m[1]), scale = std::stod(m[2]);
+      std::smatch k;
+      if (std::regex_search(line, k, step_iteration) && k[2] == "0") step_residuals.clear();
+      else step_residuals.push_back(residual);
     } else if (std::regex_search(line, m, floor)) {
       ++at_floor;
       const double estimate = std::stod(m[1]);
       EXPECT_LE(residual, estimate) << line;
       if (residual > 100 * 1e-8 * scale) ++beyond_band;
+      for (std::size_t i = 0; i + 1 < step_residuals.size(); ++i) ran_on += step_residuals[i] <= 0.25 * estimate;
     }
   }
   EXPECT_GE(at_floor, 5) << r.output.substr(0, 20000);
   EXPECT_GE(beyond_band, 5) << "the old band alone would have accepted these: " << r.output.substr(0, 20000);
+  EXPECT_EQ(ran_on, 0) << "iterations went on below the rounding of the positions: " << r.output.substr(0, 20000);
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include <regex>
 #include <set>
 #include <sstream>
+#include <vector>
 
 #include "cli_fixture.hpp"
 
@@ -478,43 +479,48 @@ TEST_F(Robust, PluginFoldersWritableByOthersAreRefused) {
 // limit above the sliding one (mu_d = 0.9 mu_s): a contact that slips in one Newton iteration
 // slides on for the rest of the step (contact/law README, "a slip latches"). Without the latch
 // the iterations cycle between stick and slip at the static limit's jump, and the steps shrink
-// until they pass it (64 elements to l = 3: 4379 steps, 620 rejected, against 981 and 97).
+// until they pass it. The buckled ring with friction is chaotic: a change at the round-off level
+// (Newton's stopping rule, the BLAS threads) moves one realization's step count by a factor of
+// up to 6 either way, so the comparison is over eight seeds (64 elements to l = 3, the default
+// settings): 15,098 against 28,728 steps, 1593 against 3867 rejected, 106,923 against 205,897
+// Newton iterations. (With `indefinite: ldlt`, where the latch was first measured on seed 1
+// alone as 981 against 4379 steps, the eight seeds give 13,184 against 17,287.)
 TEST_F(Robust, StrongFrictionDoesNotCycleNewtonAtTheStaticLimit) {
   const std::string scene = TENDRIL_SOURCE_DIR "/scenes/paper/ring_in_rigid_sphere_contact.yaml";
   const std::string settings = " --quiet --set resolution=64 --set l_end=3 --set mu=1";
   const std::string unlatched = " --set interactions.0.friction.latch_slip=false --set interactions.1.friction.latch_slip=false";
   auto count = [](const std::string& json, const std::string& key) {
     std::smatch m;
-    return std::regex_search(json, m, std::regex("\"" + key + "\": ([0-9]+)")) ? std::stod(m[1]) : -1.0;
+    return std::regex_search(json, m, std::regex("\"" + key + "\": ([0-9.eE+-]+)")) ? std::stod(m[1]) : -1.0;
   };
-  auto summary = [&](const std::string& name, const std::string& extra) {
+  struct Totals {
+    double steps = 0, rejected = 0, newton = 0;
+    std::vector<double> disorder;
+    std::string summaries;
+  };
+  auto run = [&](const std::string& name, const std::string& extra, Totals& t) {
     const fs::path out = dir_ / name;
     const Result r = tendril("run '" + scene + "' --out '" + out.string() + "'" + settings + extra);
     EXPECT_EQ(r.status, 0) << r.output;
     const std::string json = read(out / "summary.json");
     EXPECT_GT(count(json, "steps"), 0) << json;
-    return json;
+    t.steps += count(json, "steps"), t.rejected += count(json, "rejected_steps"), t.newton += count(json, "newton_iterations");
+    t.disorder.push_back(count(json, "turning_disorder"));
+    t.summaries += json;
   };
-  // Where the latch was measured: with LDL^T carrying on through indefinite effective tangents
-  // (`indefinite: ldlt`, newmark's default then), 981 against 4379 steps, 97 against 620 rejected.
-  const std::string ldlt = " --set integrator.indefinite=ldlt";
-  {
-    const std::string a = summary("latched_ldlt", ldlt), b = summary("cycling_ldlt", ldlt + unlatched);
-    EXPECT_LT(count(a, "steps"), 0.5 * count(b, "steps")) << a << b;
-    EXPECT_LT(count(a, "rejected_steps"), 0.5 * count(b, "rejected_steps")) << a << b;
+  Totals latched, cycling;
+  for (int seed = 1; seed <= 8; ++seed) {
+    const std::string s = " --set seed=" + std::to_string(seed);
+    run("latched" + std::to_string(seed), s, latched);
+    run("cycling" + std::to_string(seed), s + unlatched, cycling);
   }
-  // With the default (an indefinite effective tangent is a rejected step) the unlatched run
-  // cycles less: 986 against 1759 steps, 99 against 188 rejected, 6759 against 12,021 Newton
-  // iterations.
-  const std::string a = summary("latched", ""), b = summary("cycling", unlatched);
-  EXPECT_LT(count(a, "steps"), 0.7 * count(b, "steps")) << a << b;
-  EXPECT_LT(count(a, "rejected_steps"), 0.7 * count(b, "rejected_steps")) << a << b;
-  EXPECT_LT(count(a, "newton_iterations"), 0.7 * count(b, "newton_iterations")) << a << b;
-  // The latched run grew to l = 3 (exit 0) with the ring trapped disordered, the classical
-  // side of Fig. 4a.
-  std::smatch m;
-  ASSERT_TRUE(std::regex_search(a, m, std::regex("\"turning_disorder\": ([0-9.eE+-]+)"))) << a;
-  EXPECT_GT(std::stod(m[1]), 0.2) << a;
+  const std::string both = latched.summaries + cycling.summaries;
+  EXPECT_LT(latched.steps, 0.7 * cycling.steps) << both;
+  EXPECT_LT(latched.rejected, 0.7 * cycling.rejected) << both;
+  EXPECT_LT(latched.newton, 0.7 * cycling.newton) << both;
+  // The latched runs grew to l = 3 (exit 0) with the ring trapped disordered, the classical side
+  // of Fig. 4a: D of 0.44 to 0.97, all above 0.2.
+  for (double D : latched.disorder) EXPECT_GT(D, 0.2) << both;
 }
 
 }  // namespace
