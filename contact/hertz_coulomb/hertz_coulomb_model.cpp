@@ -110,6 +110,7 @@ std::vector<std::array<int, 2>> HertzCoulomb::segment_nodes() const {
 }
 
 void HertzCoulomb::on_layout_change(const LayoutChange& change, const StateView& s) {
+  accepted_ = {};  // and its storage
   const std::vector<std::array<int, 2>> old_nodes = segment_nodes();
   const bool restored = history_segments_ != int(old_nodes.size());  // load_history gave the new layout's keys
   for (auto& b : bodies_)
@@ -315,6 +316,7 @@ VertexStencil HertzCoulomb::pair_stencil(PairType type, int a, int b, const int*
 }
 
 void HertzCoulomb::begin_step(const StateView& s, const StepContext& ctx) {
+  accepted_ = {};  // and its storage
   // The restitution dashpot's m* from the masses at the step's beginning: a growing body gains
   // mass, and a resumed run, which has only the state it starts from, must find the same.
   if (damping_.kind == Damping::Kind::restitution) node_masses(s);
@@ -460,6 +462,7 @@ std::optional<std::string> HertzCoulomb::inadmissible(const StateView& committed
 }
 
 void HertzCoulomb::evaluate(const StateView& s, LocalSink& sink) {
+  accepted_ = {};  // and its storage
   const std::vector<Vec3> x = vertex_positions(s.x);
   const std::vector<Vec3> vel = vertex_velocities(s);
   std::vector<double> f, K;
@@ -508,11 +511,24 @@ std::vector<PairResult> HertzCoulomb::results_at(const StateView& s) const {
   return out;
 }
 
+const std::vector<PairResult>& HertzCoulomb::results_of(const StateView& s, std::vector<PairResult>& computed) const {
+  if (accepted_.valid && vertex_positions(s.x) == accepted_.x && vertex_velocities(s) == accepted_.v &&
+      std::equal(accepted_.q.begin(), accepted_.q.end(), s.q, s.q ? s.q + 4 * s.num_nodes : s.q))
+    return accepted_.results;
+  computed = results_at(s);
+  return computed;
+}
+
 void HertzCoulomb::accept_step(const StateView& s) {
   // The trial history and dissipation of the accepted state itself (not of whichever trial was
   // evaluated last).
-  const std::vector<PairResult> res = results_at(s);
+  accepted_.results = results_at(s);
+  const std::vector<PairResult>& res = accepted_.results;
   const std::vector<Vec3> x = vertex_positions(s.x);
+  accepted_.x = x;
+  accepted_.v = vertex_velocities(s);
+  accepted_.q.assign(s.q, s.q ? s.q + 4 * s.num_nodes : s.q);
+  accepted_.valid = true;
   std::map<Key, Committed> next;
   double friction = 0, damping_power = 0;
   reported_.clear();
@@ -586,6 +602,7 @@ void HertzCoulomb::restore_reported(std::vector<Candidate>& candidates) {
 }
 
 void HertzCoulomb::load_history(const std::vector<double>& h) {
+  accepted_ = {};  // and its storage
   committed_.clear();
   if (h.empty()) {
     dissipated_friction_ = dissipated_damping_ = damping_power_ = 0;
@@ -637,7 +654,8 @@ void HertzCoulomb::load_history(const std::vector<double>& h) {
 
 std::vector<std::pair<std::string, double>> HertzCoulomb::quantities(const StateView& s) const {
   double active[3] = {0, 0, 0}, stick = 0, slip = 0, energy = 0;
-  const std::vector<PairResult> res = results_at(s);
+  std::vector<PairResult> computed;
+  const std::vector<PairResult>& res = results_of(s, computed);
   for (std::size_t k = 0; k < candidates_.size(); ++k) {
     const Candidate& c = candidates_[k];
     if (res[k].active) {
@@ -680,7 +698,8 @@ std::vector<ContactRecord> HertzCoulomb::contacts(const StateView& s) const {
   std::vector<ContactRecord> out;
   const auto& segs = geometry_.segments();
   const auto& tris = geometry_.triangles();
-  const std::vector<PairResult> res = results_at(s);
+  std::vector<PairResult> computed;
+  const std::vector<PairResult>& res = results_of(s, computed);
   for (std::size_t k = 0; k < candidates_.size(); ++k) {
     const Candidate& c = candidates_[k];
     const PairResult& result = res[k];

@@ -81,6 +81,18 @@ class HertzCoulomb final : public ContactModel {
                             std::vector<double>* K);
   // The pair results at a state, without touching the trial data (for records and quantities).
   std::vector<PairResult> results_at(const StateView& s) const;
+  // The accepted state's results: accept_step evaluates every pair there, and the observers
+  // that follow (quantities, contacts) look at that same state. Kept with the positions,
+  // velocities and orientations they came from; whatever changes the candidates, their lags or
+  // histories clears them.
+  struct AcceptedResults {
+    bool valid = false;
+    std::vector<Vec3> x, v;
+    std::vector<double> q;
+    std::vector<PairResult> results;
+  };
+  AcceptedResults accepted_;
+  const std::vector<PairResult>& results_of(const StateView& s, std::vector<PairResult>& computed) const;
   std::vector<Vec3> vertex_positions(const double* node_positions) const;
   // A pair's stencil depends on its vertices only: a candidate of the last step keeps its own
   // (moved out of candidates_), a new one computes it. next: where in candidates_ to look first.
