@@ -68,6 +68,9 @@ inline int loop_count(const std::vector<Point>& points, double contact_distance,
 // The smallest distance between segments of a closed centreline that lie more than an eighth of
 // its length apart along it (from their nearest ends): first self-contact when it reaches 2r.
 double far_distance(const std::vector<Point>& points);
+// The same, with the runs of consecutive segments it prunes by (32 above) of the given length:
+// the result does not depend on it.
+double far_distance(const std::vector<Point>& points, int segments_per_box);
 
 // Coil inclination theta of the spiral (paper, Supplementary Note 2, eq. 2's relation
 // l = (R_f/r) sin theta + pi/2 - theta): the angular half-width of the equatorial band the coil
