@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -86,6 +87,26 @@ TEST(HertzCoulombScene, CrossedBeamsRestAtTheHertzOverlap) {
   EXPECT_EQ(friction, 0.0);
   EXPECT_EQ(ss, 0.0);
   EXPECT_GE(ff, 5.0);  // one search per step at least
+
+  // The observers reuse the results accept_step computed at the accepted state, and only
+  // there: pressed a further delta / 2, the records and the energy 2/5 k delta^(5/2) are the
+  // deeper state's, and back at the accepted state they are its own again.
+  auto energy_at = [&](const tendril::StateView& v) {
+    for (const auto& [name, e] : contact.quantities(v))
+      if (name == "contact_energy") return e;
+    return -1.0;
+  };
+  const tendril::StateView accepted = s->model.view();
+  std::vector<double> deeper(x.begin(), x.end());
+  for (int node : {2, 3}) deeper[3 * node + 2] -= 0.5 * delta;
+  tendril::StateView pressed = accepted;
+  pressed.x = deeper.data();
+  const double hertz = 0.4 * k * std::pow(delta, 2.5);
+  EXPECT_NEAR(energy_at(pressed), 0.4 * k * std::pow(1.5 * delta, 2.5), 1e-5 * hertz);
+  ASSERT_EQ(contact.contacts(pressed).size(), 1u);
+  EXPECT_NEAR(contact.contacts(pressed)[0].gap, -1.5 * delta, 1e-6 * delta);
+  EXPECT_NEAR(energy_at(accepted), hertz, 1e-5 * hertz);
+  EXPECT_NEAR(contact.contacts(accepted)[0].gap, -delta, 1e-6 * delta);
 }
 
 }  // namespace
