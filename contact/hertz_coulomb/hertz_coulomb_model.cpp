@@ -451,6 +451,7 @@ std::optional<std::string> HertzCoulomb::inadmissible(const StateView& committed
   for (const Candidate& c : candidates_) {
     Vec3 a[max_pair_vertices], b[max_pair_vertices];
     for (int k = 0; k < c.nv; ++k) a[k] = x0[c.vertices[k]], b[k] = x1[c.vertices[k]];
+    if (pair_out_of_reach(c.type, a, b, c.law.offset)) continue;  // most candidates: nothing to refuse
     const double size_a = c.type == PairType::sheet_sheet ? tris[c.a].thickness : segs[c.a].radius;
     const double size_b = c.type == PairType::capsule_capsule ? segs[c.b].radius : tris[c.b].thickness;
     if (auto why = pair_inadmissible(c.type, a, b, c.law.offset, std::min(size_a, size_b), step_rule_))

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "ccd.hpp"
+#include "pair_contact.hpp"
 
 namespace tendril::hertz_coulomb {
 namespace {
@@ -45,6 +46,12 @@ std::optional<std::string> pair_inadmissible(PairType type, const Vec3* x0, cons
     return "the primitives come to distance " + number(threshold) + " (overlap " + number(offset - threshold) +
            ") at " + number(*t) + " of the step: passing through, or deeper than allowed in between";
   return std::nullopt;
+}
+
+bool pair_out_of_reach(PairType type, const Vec3* x0, const Vec3* x1, double offset) {
+  double motion = 0;
+  for (int k = 0; k < pair_vertices(type); ++k) motion = std::max(motion, (x1[k] - x0[k]).norm());
+  return distance_lower_bound(type, x0) > offset + 2 * motion;
 }
 
 }  // namespace tendril::hertz_coulomb

@@ -39,4 +39,10 @@ struct StepRule {
 std::optional<std::string> pair_inadmissible(PairType type, const Vec3* x0, const Vec3* x1, double offset, double min_size,
                                              const StepRule& rule);
 
+// True when the pair cannot come within `offset` during the step: every point of a primitive
+// moves at most as far as its fastest vertex, so a pair whose vertices' boxes lie farther apart
+// at the start than offset plus twice that motion stays out of contact, and pair_inadmissible
+// has nothing to refuse. A cheap test that lets the model skip most candidates.
+bool pair_out_of_reach(PairType type, const Vec3* x0, const Vec3* x1, double offset);
+
 }  // namespace tendril::hertz_coulomb

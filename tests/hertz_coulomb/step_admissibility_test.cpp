@@ -2,6 +2,12 @@
 // height z above the other: overlap delta = 2r - z, so every verdict below follows from z.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "primitive_distance.hpp"
+#include "segment_distance.hpp"
 #include "step_admissibility.hpp"
 
 namespace {
@@ -86,4 +92,68 @@ TEST(StepAdmissibility, BeyondTheAllowedOverlapAStepMayDeepenOnlyByMaxDeepening)
   strict.max_deepening = 0;  // never beyond max_penetration
   EXPECT_TRUE(verdict(1.51 * r, 1.49 * r, strict));
   EXPECT_FALSE(verdict(1.51 * r, 1.50 * r + 1e-12, strict));
+}
+
+namespace {
+
+using tendril::hertz_coulomb::pair_out_of_reach;
+
+// The pair's exact distance (primitive_distance: segments and triangles as they are) along the
+// linear motion, at fine steps.
+double closest_along(PairType type, const Vec3* x0, const Vec3* x1, int n) {
+  double best = INFINITY;
+  for (int s = 0; s <= 400; ++s) {
+    Vec3 x[6];
+    for (int k = 0; k < n; ++k) x[k] = x0[k] + (s / 400.0) * (x1[k] - x0[k]);
+    const double d = type == PairType::capsule_capsule  ? tendril::hertz_coulomb::segment_segment(x[0], x[1], x[2], x[3]).distance
+                     : type == PairType::capsule_sheet ? tendril::hertz_coulomb::segment_triangle(x[0], x[1], x[2], x[3], x[4]).distance
+                                                       : tendril::hertz_coulomb::triangle_triangle(x, x + 3).distance;
+    best = std::min(best, d);
+  }
+  return best;
+}
+
+}  // namespace
+
+TEST(StepAdmissibility, PairsOutOfReachStayApartAndHaveNothingToRefuse) {
+  // Random pairs of every type, random motions: wherever the cheap test says out of reach, the
+  // exact distance stays above the contact distance all along the step and the full rule
+  // refuses nothing. Near misses (the test saying no while the pair stays apart) must occur
+  // too, or the test would not be near its bound.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double offset = 0.2;
+  for (PairType type : {PairType::capsule_capsule, PairType::capsule_sheet, PairType::sheet_sheet}) {
+    const int n = type == PairType::capsule_capsule ? 4 : type == PairType::capsule_sheet ? 5 : 6;
+    const int na = type == PairType::sheet_sheet ? 3 : 2;
+    int out = 0, near_miss = 0;
+    for (int trial = 0; trial < 3000; ++trial) {
+      Vec3 x0[6], x1[6];
+      const Vec3 shift(u(rng) * 2.5, u(rng) * 2.5, u(rng) * 2.5), drift(u(rng), u(rng), u(rng));
+      const double speed = 0.3 * std::abs(u(rng));
+      for (int k = 0; k < n; ++k) {
+        x0[k] = 0.5 * Vec3(u(rng), u(rng), u(rng)) + (k >= na ? shift : Vec3::Zero());
+        x1[k] = x0[k] + speed * (Vec3(u(rng), u(rng), u(rng)) + (k >= na ? drift : Vec3::Zero()));
+      }
+      const bool skip = pair_out_of_reach(type, x0, x1, offset);
+      const double d = closest_along(type, x0, x1, n);
+      if (skip) {
+        ++out;
+        EXPECT_GT(d, offset) << int(type) << " trial " << trial;
+        EXPECT_FALSE(pair_inadmissible(type, x0, x1, offset, 0.1, StepRule{})) << int(type) << " trial " << trial;
+      } else if (d > offset && d < offset + 0.3) {
+        ++near_miss;
+      }
+    }
+    EXPECT_GT(out, 300) << int(type);
+    EXPECT_GT(near_miss, 20) << int(type);
+  }
+  // Both primitives moving towards each other close the gap by twice the motion: two crossed
+  // segments 1.5 motions beyond the contact distance end in contact, and are in reach.
+  const double m = 0.1;
+  Vec3 a[4], b[4];
+  crossed(2 * r + 1.5 * m, a);
+  for (int k = 0; k < 4; ++k) b[k] = a[k] + Vec3(0, 0, k < 2 ? m : -m);
+  EXPECT_FALSE(pair_out_of_reach(PairType::capsule_capsule, a, b, 2 * r));
+  EXPECT_TRUE(verdict(2 * r + 1.5 * m, 2 * r - 0.5 * m)) << "the same motion, seen from the lower segment";
 }
