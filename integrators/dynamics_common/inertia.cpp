@@ -78,14 +78,30 @@ void Inertia::assemble(System& sys) {
     MassCollector sink(model, b, trans, rot, has_rot);
     b.element->mass(view, sink);
   }
-  // Merge duplicates (shared nodes): sort by (I, J) and sum.
-  std::sort(trans.begin(), trans.end(), [](const auto& a, const auto& b) { return a.I != b.I ? a.I < b.I : a.J < b.J; });
-  entries_.clear();
-  for (const auto& t : trans) {
-    if (!entries_.empty() && entries_.back().I == t.I && entries_.back().J == t.J) entries_.back().m += t.m;
-    else entries_.push_back({t.I, t.J, t.m});
+  // Collected again after every step (growing bodies gain mass), mostly in the same order as
+  // before: then each triplet goes to the entry it went to last time, summed in the same order,
+  // and the entries' places in the tangent's pattern stay (no sort, no lookup).
+  bool same_layout = trans.size() == slot_.size();
+  for (std::size_t k = 0; same_layout && k < trans.size(); ++k)
+    same_layout = entries_[slot_[k]].I == trans[k].I && entries_[slot_[k]].J == trans[k].J;
+  if (!same_layout) {
+    // Merge duplicates (shared nodes): sort by (I, J) and sum.
+    struct Keyed { int I, J, k; };
+    std::vector<Keyed> sorted(trans.size());
+    for (std::size_t k = 0; k < trans.size(); ++k) sorted[k] = {trans[k].I, trans[k].J, int(k)};
+    std::sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.I != b.I ? a.I < b.I : a.J < b.J; });
+    entries_.clear();
+    slot_.assign(trans.size(), -1);
+    sum_order_.clear();
+    for (const Keyed& t : sorted) {
+      if (entries_.empty() || entries_.back().I != t.I || entries_.back().J != t.J) entries_.push_back({t.I, t.J, 0.0});
+      slot_[t.k] = int(entries_.size()) - 1;
+      sum_order_.push_back(t.k);
+    }
+    pattern_id_ = 0;
   }
-  pattern_id_ = 0;
+  for (Entry& e : entries_) e.m = 0.0;
+  for (int k : sum_order_) entries_[slot_[k]].m += trans[k].m;
   rot_.clear();
   for (int node = 0; node < model.num_nodes(); ++node) {
     if (!has_rot[node]) continue;

@@ -47,6 +47,8 @@ class Inertia {
  private:
   struct Entry { int I, J; double m; };
   std::vector<Entry> entries_;  // I <= J, free equations
+  std::vector<int> slot_;       // the entry each collected triplet went into, in collection order
+  std::vector<int> sum_order_;  // the triplets in (I, J) order: the order their masses are summed in
   std::vector<int> pos_;        // position of each entry in the pattern `pattern_id_`
   std::vector<int> mirror_pos_; // full patterns: position of (J, I), -1 on the diagonal
   std::uint64_t pattern_id_ = 0;
