@@ -562,6 +562,7 @@ bool System::search_covers_trial() const {
 
 std::optional<std::string> System::inadmissible_trial() const {
   if (!in_step_) throw Error("inadmissible_trial: no open step");
+  ScopedTimer timer(timers_, "contact");  // the contact models' step rule, beside their search
   const StateView trial = model_.view();
   StateView committed = trial;
   committed.x = start_.x.data();
@@ -590,6 +591,7 @@ void System::restart_step_with_sweep() {
 
 void System::accept_step() {
   if (!in_step_) throw Error("accept_step: no open step");
+  ScopedTimer timer(timers_, "accept");  // the contributions' commit (a contact model evaluates every pair there)
   const StateView v = model_.view();
   for (auto* c : model_.contributions()) c->accept_step(v);
   in_step_ = false;
