@@ -110,7 +110,7 @@ std::vector<std::array<int, 2>> HertzCoulomb::segment_nodes() const {
 }
 
 void HertzCoulomb::on_layout_change(const LayoutChange& change, const StateView& s) {
-  accepted_ = {};  // and its storage
+  forget_results();
   const std::vector<std::array<int, 2>> old_nodes = segment_nodes();
   const bool restored = history_segments_ != int(old_nodes.size());  // load_history gave the new layout's keys
   for (auto& b : bodies_)
@@ -316,7 +316,7 @@ VertexStencil HertzCoulomb::pair_stencil(PairType type, int a, int b, const int*
 }
 
 void HertzCoulomb::begin_step(const StateView& s, const StepContext& ctx) {
-  accepted_ = {};  // and its storage
+  forget_results();
   // The restitution dashpot's m* from the masses at the step's beginning: a growing body gains
   // mass, and a resumed run, which has only the state it starts from, must find the same.
   if (damping_.kind == Damping::Kind::restitution) node_masses(s);
@@ -463,9 +463,10 @@ std::optional<std::string> HertzCoulomb::inadmissible(const StateView& committed
 }
 
 void HertzCoulomb::evaluate(const StateView& s, LocalSink& sink) {
-  accepted_ = {};  // and its storage
-  const std::vector<Vec3> x = vertex_positions(s.x);
-  const std::vector<Vec3> vel = vertex_velocities(s);
+  forget_results();
+  std::vector<Vec3> x = vertex_positions(s.x);
+  std::vector<Vec3> vel = vertex_velocities(s);
+  PairResults& kept = evaluated_.results;
   std::vector<double> f, K;
   for (int g = 0; g < int(candidates_.size()); ++g) {
     Candidate& c = candidates_[g];
@@ -474,7 +475,7 @@ void HertzCoulomb::evaluate(const StateView& s, LocalSink& sink) {
     if (pair_idle(c.type, c.law, c.lag, xv)) continue;  // adds nothing
     for (int k = 0; k < c.nv; ++k) vv[k] = vel.empty() ? Vec3::Zero() : vel[c.vertices[k]];
     Sections sec;
-    const PairResult r =
+    PairResult r =
         evaluate_pair(c.type, c.law, c.lag, c.history, xv, vel.empty() ? nullptr : vv, tangent_, sections_at(c, s, sec));
     if (!r.active && !r.friction_evaluated) continue;
     if (!uncounted_) friction_evaluations_ += r.friction_evaluated;
@@ -489,71 +490,82 @@ void HertzCoulomb::evaluate(const StateView& s, LocalSink& sink) {
     add_rotations(c, r, s, f, sink.request().tangent ? &K : nullptr);
     sink.add_energy(0, r.energy);
     sink.add(g, sink.request().force ? f.data() : nullptr, sink.request().tangent ? K.data() : nullptr);
+    kept.add(g, std::move(r));  // (its blocks were allocated for it anyway)
   }
+  evaluated_.x = std::move(x);
+  evaluated_.v = std::move(vel);
+  evaluated_.q.assign(s.q, s.q ? s.q + 4 * s.num_nodes : s.q);
+  evaluated_.valid = true;
 }
 
-std::vector<PairResult> HertzCoulomb::results_at(const StateView& s) const {
+PairResult HertzCoulomb::result_of(const Candidate& c, const std::vector<Vec3>& x, const std::vector<Vec3>& vel,
+                                   const StateView& s) const {
+  Vec3 xv[max_pair_vertices], vv[max_pair_vertices];
+  for (int k = 0; k < c.nv; ++k) xv[k] = x[c.vertices[k]];
+  if (pair_idle(c.type, c.law, c.lag, xv)) return {};  // inactive, no friction: what every user skips
+  for (int k = 0; k < c.nv; ++k) vv[k] = vel.empty() ? Vec3::Zero() : vel[c.vertices[k]];
+  Sections sec;
+  return evaluate_pair(c.type, c.law, c.lag, c.history, xv, vel.empty() ? nullptr : vv, tangent_, sections_at(c, s, sec));
+}
+
+HertzCoulomb::PairResults HertzCoulomb::results_at(const StateView& s) const {
   const std::vector<Vec3> x = vertex_positions(s.x);
   const std::vector<Vec3> vel = vertex_velocities(s);
-  std::vector<PairResult> out;
-  out.reserve(candidates_.size());
-  for (const Candidate& c : candidates_) {
-    Vec3 xv[max_pair_vertices], vv[max_pair_vertices];
-    for (int k = 0; k < c.nv; ++k) xv[k] = x[c.vertices[k]];
-    if (pair_idle(c.type, c.law, c.lag, xv)) {  // inactive, no friction: what every user skips
-      out.emplace_back();
-      out.back().delta = c.law.offset - distance_lower_bound(c.type, xv);
-      continue;
-    }
-    for (int k = 0; k < c.nv; ++k) vv[k] = vel.empty() ? Vec3::Zero() : vel[c.vertices[k]];
-    Sections sec;
-    out.push_back(evaluate_pair(c.type, c.law, c.lag, c.history, xv, vel.empty() ? nullptr : vv, tangent_, sections_at(c, s, sec)));
-  }
+  PairResults out;
+  for (int k = 0; k < int(candidates_.size()); ++k) out.add(k, result_of(candidates_[k], x, vel, s));
   return out;
 }
 
-const std::vector<PairResult>& HertzCoulomb::results_of(const StateView& s, std::vector<PairResult>& computed) const {
-  if (accepted_.valid && vertex_positions(s.x) == accepted_.x && vertex_velocities(s) == accepted_.v &&
-      std::equal(accepted_.q.begin(), accepted_.q.end(), s.q, s.q ? s.q + 4 * s.num_nodes : s.q))
-    return accepted_.results;
+bool HertzCoulomb::StateResults::at(const std::vector<Vec3>& x_now, const std::vector<Vec3>& v_now, const StateView& s) const {
+  return valid && x_now == x && v_now == v && std::equal(q.begin(), q.end(), s.q, s.q ? s.q + 4 * s.num_nodes : s.q);
+}
+
+const HertzCoulomb::PairResults& HertzCoulomb::results_of(const StateView& s, PairResults& computed) const {
+  if (accepted_.valid && accepted_.at(vertex_positions(s.x), vertex_velocities(s), s)) return accepted_.results;
   computed = results_at(s);
   return computed;
 }
 
 void HertzCoulomb::accept_step(const StateView& s) {
   // The trial history and dissipation of the accepted state itself (not of whichever trial was
-  // evaluated last).
-  accepted_.results = results_at(s);
-  const std::vector<PairResult>& res = accepted_.results;
-  const std::vector<Vec3> x = vertex_positions(s.x);
-  accepted_.x = x;
-  accepted_.v = vertex_velocities(s);
+  // evaluated last), with the histories as the step's evaluations left them. Newton's last
+  // evaluation is usually at this state, and its results stand: a history it latched there was
+  // latched by a slip past mu_s F_n, which is past the latched limit mu_d F_n <= mu_s F_n too,
+  // and a slipping contact's result does not depend on its limit (contact_law return_map).
+  std::vector<Vec3> x = vertex_positions(s.x);
+  std::vector<Vec3> vel = vertex_velocities(s);
+  accepted_.results = evaluated_.at(x, vel, s) ? std::move(evaluated_.results) : results_at(s);
+  evaluated_ = {};
+  accepted_.x = std::move(x);
+  accepted_.v = std::move(vel);
   accepted_.q.assign(s.q, s.q ? s.q + 4 * s.num_nodes : s.q);
   accepted_.valid = true;
+  const PairResults& res = accepted_.results;
+  const std::vector<Vec3>& xa = accepted_.x;
   std::map<Key, Committed> next;
   double friction = 0, damping_power = 0;
   reported_.clear();
   reported_q_begin_.clear();
-  for (std::size_t k = 0; k < candidates_.size(); ++k) {
-    const Candidate& c = candidates_[k];
-    if (!res[k].friction_evaluated && !res[k].active) continue;
+  for (std::size_t i = 0; i < res.pair.size(); ++i) {
+    const Candidate& c = candidates_[res.pair[i]];
+    const PairResult& r = res.result[i];
     reported_.push_back({{int(c.type), c.a, c.b}, c.lag, c.history});
     if (c.rotations && reported_q_begin_.empty()) reported_q_begin_ = q_begin_;
     Vec3 xv[max_pair_vertices];
-    for (int i = 0; i < c.nv; ++i) xv[i] = x[c.vertices[i]];
+    for (int j = 0; j < c.nv; ++j) xv[j] = xa[c.vertices[j]];
     Sections sec;
     const Vec3 xs = slip_position(c.lag, xv, c.nv, sections_at(c, s, sec));
     // The stretch in the plane the force acted in (the lagged one, or the current one of the exact form).
     const Vec3 y = relative_position(c.lag, xv, c.nv);
     const Vec3 n = tangent_ == FrictionTangent::exact && y.norm() > 0 ? Vec3(y.normalized()) : c.lag.friction.normal;
-    next[{int(c.type), c.a, c.b}] = {res[k].friction_evaluated ? contact_law::in_plane(res[k].friction.next, xs, n) : res[k].friction.next, xs};
-    friction += res[k].friction.dissipated;
-    damping_power += res[k].damping_power;
+    next[{int(c.type), c.a, c.b}] = {r.friction_evaluated ? contact_law::in_plane(r.friction.next, xs, n) : r.friction.next, xs};
+    friction += r.friction.dissipated;
+    damping_power += r.damping_power;
   }
   committed_ = std::move(next);
   step_motion_ = 0;
-  for (std::size_t v = 0; v < x.size() && v < x_begin_.size(); ++v)
-    step_motion_ = std::max(step_motion_, (x[v] - x_begin_[v]).cwiseAbs().maxCoeff());
+  for (std::size_t v = 0; v < xa.size() && v < x_begin_.size(); ++v)
+    step_motion_ = std::max(step_motion_, (xa[v] - x_begin_[v]).cwiseAbs().maxCoeff());
   skin_now_ = std::clamp(std::max(skin_motion_factor * step_motion_, skin_decay * skin_now_), base_skin_, skin_cap());
   step_speed_ = s.dt > 0 ? step_motion_ / s.dt : 0.0;
   retry_skin_ = 0;
@@ -603,7 +615,7 @@ void HertzCoulomb::restore_reported(std::vector<Candidate>& candidates) {
 }
 
 void HertzCoulomb::load_history(const std::vector<double>& h) {
-  accepted_ = {};  // and its storage
+  forget_results();
   committed_.clear();
   if (h.empty()) {
     dissipated_friction_ = dissipated_damping_ = damping_power_ = 0;
@@ -655,15 +667,15 @@ void HertzCoulomb::load_history(const std::vector<double>& h) {
 
 std::vector<std::pair<std::string, double>> HertzCoulomb::quantities(const StateView& s) const {
   double active[3] = {0, 0, 0}, stick = 0, slip = 0, energy = 0;
-  std::vector<PairResult> computed;
-  const std::vector<PairResult>& res = results_of(s, computed);
-  for (std::size_t k = 0; k < candidates_.size(); ++k) {
-    const Candidate& c = candidates_[k];
-    if (res[k].active) {
-      active[int(c.type)] += 1;
-      energy += res[k].energy;
+  PairResults computed;
+  const PairResults& res = results_of(s, computed);
+  for (std::size_t i = 0; i < res.pair.size(); ++i) {
+    const PairResult& r = res.result[i];
+    if (r.active) {
+      active[int(candidates_[res.pair[i]].type)] += 1;
+      energy += r.energy;
     }
-    if (res[k].friction_evaluated) (res[k].friction.slipping ? slip : stick) += 1;
+    if (r.friction_evaluated) (r.friction.slipping ? slip : stick) += 1;
   }
   const auto& st = search_->stats();
   std::vector<std::pair<std::string, double>> out = {{"contacts_filament_filament", active[0]},
@@ -683,8 +695,10 @@ std::vector<std::pair<std::string, double>> HertzCoulomb::quantities(const State
   // find it; only where sheet self-contact is searched (elsewhere it is unknown, not zero).
   if (search_->selection().sheet_sheet) {
     CandidatePairs touching;
-    for (std::size_t k = 0; k < candidates_.size(); ++k)
-      if (candidates_[k].type == PairType::sheet_sheet && res[k].active) touching.push_back({candidates_[k].a, candidates_[k].b});
+    for (std::size_t i = 0; i < res.pair.size(); ++i) {
+      const Candidate& c = candidates_[res.pair[i]];
+      if (c.type == PairType::sheet_sheet && res.result[i].active) touching.push_back({c.a, c.b});
+    }
     const std::vector<double> fraction =
         self_contact_area_fraction(search_->sheets(), vertex_positions(s.x), touching, int(bodies_.size()));
     std::vector<bool> is_sheet(bodies_.size(), false);
@@ -699,11 +713,11 @@ std::vector<ContactRecord> HertzCoulomb::contacts(const StateView& s) const {
   std::vector<ContactRecord> out;
   const auto& segs = geometry_.segments();
   const auto& tris = geometry_.triangles();
-  std::vector<PairResult> computed;
-  const std::vector<PairResult>& res = results_of(s, computed);
-  for (std::size_t k = 0; k < candidates_.size(); ++k) {
-    const Candidate& c = candidates_[k];
-    const PairResult& result = res[k];
+  PairResults computed;
+  const PairResults& res = results_of(s, computed);
+  for (std::size_t i = 0; i < res.pair.size(); ++i) {
+    const Candidate& c = candidates_[res.pair[i]];
+    const PairResult& result = res.result[i];
     if (!result.active) continue;
     ContactRecord r;
     r.body_a = c.type == PairType::sheet_sheet ? tris[c.a].body : segs[c.a].body;

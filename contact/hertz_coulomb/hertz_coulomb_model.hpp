@@ -79,20 +79,37 @@ class HertzCoulomb final : public ContactModel {
   // The friction moments and their tangent blocks into the local force and tangent.
   static void add_rotations(const Candidate& c, const PairResult& r, const StateView& s, std::vector<double>& f,
                             std::vector<double>* K);
+  // The results of the pairs that touch or rub at a state (active, or friction evaluated), in
+  // candidate order; the others add nothing to any user (an idle or out-of-reach pair).
+  struct PairResults {
+    std::vector<int> pair;  // index into candidates_, ascending
+    std::vector<PairResult> result;
+    void add(int k, PairResult&& r) {
+      if (!r.active && !r.friction_evaluated) return;
+      pair.push_back(k);
+      result.push_back(std::move(r));
+    }
+  };
+  // A candidate's result at a state with its current lag and history (as accept_step needs it).
+  PairResult result_of(const Candidate& c, const std::vector<Vec3>& x, const std::vector<Vec3>& vel, const StateView& s) const;
   // The pair results at a state, without touching the trial data (for records and quantities).
-  std::vector<PairResult> results_at(const StateView& s) const;
-  // The accepted state's results: accept_step evaluates every pair there, and the observers
-  // that follow (quantities, contacts) look at that same state. Kept with the positions,
-  // velocities and orientations they came from; whatever changes the candidates, their lags or
-  // histories clears them.
-  struct AcceptedResults {
+  PairResults results_at(const StateView& s) const;
+  // Pair results kept with the positions, velocities and orientations they came from.
+  struct StateResults {
     bool valid = false;
     std::vector<Vec3> x, v;
     std::vector<double> q;
-    std::vector<PairResult> results;
+    PairResults results;
+    bool at(const std::vector<Vec3>& x_now, const std::vector<Vec3>& v_now, const StateView& s) const;
   };
-  AcceptedResults accepted_;
-  const std::vector<PairResult>& results_of(const StateView& s, std::vector<PairResult>& computed) const;
+  // The last evaluate's results: accept_step, at the state Newton evaluated last, reuses them.
+  StateResults evaluated_;
+  // The accepted state's results: accept_step evaluates every pair there (or reuses the last
+  // evaluation's), and the observers that follow (quantities, contacts) look at that same
+  // state. Whatever changes the candidates, their lags or histories clears both.
+  StateResults accepted_;
+  void forget_results() { evaluated_ = {}, accepted_ = {}; }  // and their storage
+  const PairResults& results_of(const StateView& s, PairResults& computed) const;
   std::vector<Vec3> vertex_positions(const double* node_positions) const;
   // A pair's stencil depends on its vertices only: a candidate of the last step keeps its own
   // (moved out of candidates_), a new one computes it. next: where in candidates_ to look first.

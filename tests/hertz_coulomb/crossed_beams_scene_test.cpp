@@ -13,6 +13,7 @@
 #include "tendril/output.hpp"
 #include "tendril/plugin_loader.hpp"
 #include "tendril/scene.hpp"
+#include "tendril/sink.hpp"
 #include "tendril/system.hpp"
 #include "tendril/timers.hpp"
 
@@ -166,6 +167,90 @@ integrator: {type: static, method: load, steps: 20, adaptive: false, tolerance: 
   EXPECT_NEAR(dissipated, mu_d * Fn * (D - mu_d * Fn / kt), 1e-6 * mu_d * Fn * D);
   EXPECT_EQ(slip, 1.0);
   EXPECT_GT(evaluations, 20.0);
+}
+
+// Takes what a contribution adds and drops it (the test looks at the committed history only).
+class DiscardingSink : public tendril::LocalSink {
+ public:
+  DiscardingSink() { request_.tangent = true; }
+  void add(int, const double*, const double*) override {}
+  void add_energy(int, double) override {}
+};
+
+// accept_step reuses the results of the step's last evaluation when that was at the accepted
+// state, and evaluates the pairs there otherwise. Beams in contact at the Hertz overlap, the
+// upper one slid in a trial by `far` (past the stick limit mu_s F_n / k_t) or by `mid` (between
+// mu_d F_n / k_t and it), two evaluations in either order and the accept at one of them: the
+// dissipation is mu_d F_n times the slip beyond mu_d F_n / k_t whenever the contact slipped in
+// an evaluation of the step (the slip latch), also when that evaluation was the last, at the
+// accepted state; and nothing at `mid` when it never slipped.
+TEST(HertzCoulombScene, AcceptReusesTheLastEvaluationOnlyAtTheAcceptedState) {
+  const double Estar = E / (2 * (1 - nu * nu));
+  const double k = 4.0 / 3.0 * Estar * std::sqrt(r);
+  const double delta = std::pow(2 * F / k, 2.0 / 3.0);
+  const double G = E / (2 * (1 + nu)), Gstar = G / (2 * (2 - nu));
+  const double kt = 8 * Gstar * std::sqrt(r * delta), Fn = 2 * F, mu_s = 0.5, mu_d = 0.25;
+  const std::string z = tendril::format_double(2 * r - delta);
+  const std::string text = R"(
+bodies:
+  - name: lower
+    element: reissner_beam
+    mesh: {generator: explicit, nodes: [[-0.5, 0, 0], [0.5, 0, 0]], cells: [[0, 1]]}
+    material: {E: 1.0e8, nu: 0.3}
+    section: {r: 0.05}
+    boundary:
+      - {all: true, fix: all}
+  - name: upper
+    element: reissner_beam
+    mesh: {generator: explicit, nodes: [[0, -0.5, )" + z + "], [0, 0.5, " + z + R"(]], cells: [[0, 1]]}
+    material: {E: 1.0e8, nu: 0.3}
+    section: {r: 0.05}
+    boundary:
+      - {all: true, fix: all}
+interactions:
+  - {type: hertz_coulomb, material: {E: [1.0e7], nu: [0.3]}, friction: {mu_s: 0.5, mu_d: 0.25}}
+integrator: {type: static, method: load, steps: 1}
+)";
+  tendril::Registry reg;
+  tendril::PluginLoader loader(reg);
+  tendril::SceneOptions opt;
+  opt.output_dir = (std::filesystem::temp_directory_path() / "tendril_hertz_coulomb_accept_reuse").string();
+  auto s = tendril::load_scene_text(text, "beams in contact", opt, loader);
+  auto& contact = *s->model.interactions()[0].model;
+  const tendril::StateView start = s->model.view();
+  const double far = 0.05, mid = 0.5 * (mu_s + mu_d) * Fn / kt;
+  auto slid_by = [&](double d) {
+    std::vector<double> x(start.x, start.x + 3 * start.num_nodes);
+    for (int node : {2, 3}) x[3 * node] += d;
+    return x;
+  };
+  const std::vector<double> x_far = slid_by(far), x_mid = slid_by(mid);
+  tendril::StateView at_far = start, at_mid = start;
+  at_far.x = x_far.data();
+  at_mid.x = x_mid.data();
+  DiscardingSink sink;
+  const std::vector<double> before = contact.save_history();
+  auto dissipated = [&](const tendril::StateView& first, const tendril::StateView& second, const tendril::StateView& accepted) {
+    contact.load_history(before);
+    contact.begin_step(start, tendril::StepContext{});
+    contact.evaluate(first, sink);
+    contact.evaluate(second, sink);
+    contact.accept_step(accepted);
+    std::map<std::string, double> q;
+    for (const auto& [name, v] : contact.quantities(accepted)) q[name] = v;
+    EXPECT_EQ(q["contacts_filament_filament"], 1.0);
+    EXPECT_EQ(q["stick"] + q["slip"], 1.0);
+    return q["dissipated_friction"];
+  };
+  const double sliding = mu_d * Fn;
+  const double slid_far = sliding * (far - sliding / kt), slid_mid = sliding * (mid - sliding / kt);
+  EXPECT_NEAR(dissipated(at_far, at_far, at_far), slid_far, 1e-6 * slid_far);    // reused
+  EXPECT_NEAR(dissipated(start, at_far, at_far), slid_far, 1e-6 * slid_far);     // reused, latched by itself
+  EXPECT_NEAR(dissipated(at_far, start, at_far), slid_far, 1e-6 * slid_far);     // evaluated anew
+  EXPECT_NEAR(dissipated(at_far, at_mid, at_mid), slid_mid, 1e-6 * slid_mid);    // reused, latched before
+  EXPECT_NEAR(dissipated(at_mid, at_far, at_mid), slid_mid, 1e-6 * slid_mid);    // evaluated anew, latched
+  EXPECT_EQ(dissipated(start, at_mid, at_mid), 0.0);                             // reused, stuck
+  EXPECT_EQ(dissipated(at_mid, start, at_mid), 0.0);                             // evaluated anew, stuck
 }
 
 // `pairs` as a list of pair types: the same rest state as the map form, and only the listed
