@@ -190,27 +190,9 @@ TEST(HertzCoulombScene, AcceptReusesTheLastEvaluationOnlyAtTheAcceptedState) {
   const double delta = std::pow(2 * F / k, 2.0 / 3.0);
   const double G = E / (2 * (1 + nu)), Gstar = G / (2 * (2 - nu));
   const double kt = 8 * Gstar * std::sqrt(r * delta), Fn = 2 * F, mu_s = 0.5, mu_d = 0.25;
-  const std::string z = tendril::format_double(2 * r - delta);
-  const std::string text = R"(
-bodies:
-  - name: lower
-    element: reissner_beam
-    mesh: {generator: explicit, nodes: [[-0.5, 0, 0], [0.5, 0, 0]], cells: [[0, 1]]}
-    material: {E: 1.0e8, nu: 0.3}
-    section: {r: 0.05}
-    boundary:
-      - {all: true, fix: all}
-  - name: upper
-    element: reissner_beam
-    mesh: {generator: explicit, nodes: [[0, -0.5, )" + z + "], [0, 0.5, " + z + R"(]], cells: [[0, 1]]}
-    material: {E: 1.0e8, nu: 0.3}
-    section: {r: 0.05}
-    boundary:
-      - {all: true, fix: all}
-interactions:
-  - {type: hertz_coulomb, material: {E: [1.0e7], nu: [0.3]}, friction: {mu_s: 0.5, mu_d: 0.25}}
-integrator: {type: static, method: load, steps: 1}
-)";
+  // (The states are set by hand: the upper beam's free uz and its zero load are never solved for.)
+  const std::string text = crossed(tendril::format_double(2 * r - delta), 0.0, "1.0", ", friction: {mu_s: 0.5, mu_d: 0.25}") +
+                           "integrator: {type: static, method: load, steps: 1}\n";
   tendril::Registry reg;
   tendril::PluginLoader loader(reg);
   tendril::SceneOptions opt;
