@@ -8,8 +8,10 @@ target_include_directories(tendril_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(tendril_core PRIVATE ${CHOLMOD_INCLUDE_DIR})
+# OpenMP: only to bound CHOLMOD's own OpenMP teams (src/bounded_openmp_teams.hpp).
+find_package(OpenMP REQUIRED COMPONENTS CXX)
 target_link_libraries(tendril_core PRIVATE Eigen3::Eigen yaml-cpp muparser::muparser ${CHOLMOD_LIBRARY} ${UMFPACK_LIBRARY}
-  ${SUITESPARSECONFIG_LIBRARY} ${CMAKE_DL_LIBS} Threads::Threads)
+  ${SUITESPARSECONFIG_LIBRARY} ${CMAKE_DL_LIBS} Threads::Threads OpenMP::OpenMP_CXX)
 target_compile_definitions(tendril_core PRIVATE
   TENDRIL_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_PREFIX}/${TENDRIL_PLUGIN_SUBDIR}"
   TENDRIL_VERSION="${PROJECT_VERSION}")

@@ -30,6 +30,7 @@
 
 #include <cholmod.h>
 
+#include "bounded_openmp_teams.hpp"
 #include "tendril/error.hpp"
 #include "tendril/format.hpp"
 #include "umfpack_lu.hpp"
@@ -254,7 +255,10 @@ struct LinearSolver::Impl {
       if (factor) cholmod_free_factor(&factor, &common);
       analyzed = false;
       configure();
-      factor = cholmod_analyze(&a, &common);
+      {
+        const BoundedOpenMpTeams bounded;
+        factor = cholmod_analyze(&a, &common);
+      }
       ++analyses;
       if (!factor || common.status < CHOLMOD_OK)
         return fail(-1, std::string("CHOLMOD symbolic analysis failed: ") +
@@ -266,7 +270,11 @@ struct LinearSolver::Impl {
     }
 
     configure();
-    const int ok = cholmod_factorize(&a, factor, &common);
+    int ok;
+    {
+      const BoundedOpenMpTeams bounded;
+      ok = cholmod_factorize(&a, factor, &common);
+    }
     if (!ok || common.status < CHOLMOD_OK) {
       // E.g. out of memory: CHOLMOD may have changed the factor's type, so the analysis is
       // not trusted any more; the next call starts from scratch.
@@ -344,6 +352,7 @@ struct LinearSolver::Impl {
   void solve_once(const double* b, int n) const {
     cholmod_dense rhs = view_vector(b, n);
     auto* c = const_cast<cholmod_common*>(&common);
+    const BoundedOpenMpTeams bounded;
     if (!cholmod_solve2(CHOLMOD_A, factor, &rhs, nullptr, &x_work, nullptr, &y_work, &e_work, c))
       throw Error(std::string("LinearSolver::solve: CHOLMOD solve failed: ") + status_text(common.status));
   }
