@@ -20,21 +20,10 @@ int threads_now() {
   return n;
 }
 
-// The 7-point Laplacian of a k^3 grid (plus a small shift): 3D, so CHOLMOD goes supernodal, with
-// separators of k^2 columns, large enough for its parallel loops.
+// The 7-point Laplacian of a k^3 grid: 3D, so CHOLMOD goes supernodal, with separators of k^2
+// columns, large enough for its parallel loops.
 tendril::SparseMatrix grid_laplacian(int k, std::uint64_t pattern_id) {
-  std::vector<tendril::test::Entry> e;
-  auto id = [k](int x, int y, int z) { return (z * k + y) * k + x; };
-  for (int z = 0; z < k; ++z)
-    for (int y = 0; y < k; ++y)
-      for (int x = 0; x < k; ++x) {
-        const int i = id(x, y, z);
-        e.push_back({i, i, 6.01});
-        if (x + 1 < k) e.push_back({i, id(x + 1, y, z), -1});
-        if (y + 1 < k) e.push_back({i, id(x, y + 1, z), -1});
-        if (z + 1 < k) e.push_back({i, id(x, y, z + 1), -1});
-      }
-  return tendril::test::from_entries(k * k * k, e, pattern_id);
+  return tendril::test::from_entries(k * k * k, tendril::test::laplacian_3d(k, k, k), pattern_id);
 }
 
 TEST(CholmodTeams, TheFactorizationTakesNoMoreThreadsThanTheRunWasGiven) {
